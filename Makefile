@@ -1,0 +1,26 @@
+# The study's two entry points: `make book` builds _build/html, `make test` runs every test
+# (the strict book build included).  Both create .venv from environment.txt when needed.
+PYTHON ?= python3
+VENV := .venv
+STAMP := $(VENV)/.installed
+
+.PHONY: book test bench clean
+
+$(STAMP): environment.txt pyproject.toml
+	rm -rf $(VENV)
+	$(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/pip install --quiet --disable-pip-version-check -r environment.txt
+	$(VENV)/bin/pip install --quiet --disable-pip-version-check --no-deps -e .
+	touch $(STAMP)
+
+book: $(STAMP)
+	$(VENV)/bin/python -m ppps.book
+
+test: $(STAMP)
+	$(VENV)/bin/python -m pytest
+
+bench: $(STAMP)
+	$(VENV)/bin/python -m ppps.bench
+
+clean:
+	rm -rf _build book/*.ipynb book/*.records.json book/_generated

@@ -1,0 +1,21 @@
+"""ppps: the mathematics of the 3-PPPS self-motion study.
+
+Re-derives, with SymPy, the equations of D. Chablat, E. Ottaviano and
+S. Venkateswaran, "Self-Motion of the 3-PPPS Parallel Robot with Delta-Shaped
+Base" (arXiv:1806.03951).
+"""
+from . import symbols
+from .design import Design, paper_design
+from .geometry import (base_points, leg_frame, platform_points, quaternion_from_matrix,
+                       rotation_matrix, vertices, vertices_in_leg_frames)
+from .kinematics import (constraint_equations, home_pose, inverse_kinematics,
+                         passive_joint_expressions, validate_pose)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "symbols", "Design", "paper_design", "rotation_matrix", "leg_frame", "base_points",
+    "platform_points", "vertices", "vertices_in_leg_frames", "quaternion_from_matrix",
+    "constraint_equations", "passive_joint_expressions", "inverse_kinematics", "home_pose",
+    "validate_pose",
+]

@@ -1,0 +1,88 @@
+"""Shared symbolic tools: the unit-norm relation, reductions, proportionality.
+
+Claims of the form "expression a equals expression b" are decided here by
+expansion or by reduction modulo the unit-quaternion relation, never by
+``simplify`` alone.
+"""
+from __future__ import annotations
+
+import sympy as sp
+
+from . import symbols as S
+
+__all__ = ["unit_norm", "reduce_unit_norm", "is_zero", "proportionality", "rotation_defect"]
+
+
+def unit_norm() -> sp.Expr:
+    """The unit-quaternion relation q1^2 + q2^2 + q3^2 + q4^2 - 1 (equal to zero).
+
+    Examples
+    --------
+    >>> unit_norm()
+    q1**2 + q2**2 + q3**2 + q4**2 - 1
+    """
+    return S.q1**2 + S.q2**2 + S.q3**2 + S.q4**2 - 1
+
+
+def reduce_unit_norm(expr) -> sp.Expr:
+    """Remainder of ``expr`` on division by the unit-norm relation (q1 eliminated first).
+
+    The remainder is zero exactly when ``expr`` vanishes on every unit quaternion
+    (the relation generates a prime ideal), so it decides identities that hold
+    only for |q| = 1.
+
+    Examples
+    --------
+    >>> reduce_unit_norm(S.q1**2 + S.q2**2 + S.q3**2 + S.q4**2)
+    1
+    """
+    expr = sp.expand(expr)
+    if expr == 0:
+        return sp.Integer(0)
+    gens = list(S.quaternion) + sorted(expr.free_symbols - set(S.quaternion), key=str)
+    _, r = sp.reduced(expr, [unit_norm()], *gens, order="lex")
+    return sp.expand(r)
+
+
+def is_zero(expr, modulo_unit_norm: bool = False) -> bool:
+    """True when ``expr`` expands to zero (or reduces to zero modulo |q|^2 = 1)."""
+    return (reduce_unit_norm(expr) if modulo_unit_norm else sp.expand(expr)) == 0
+
+
+def proportionality(a, b, modulo_unit_norm: bool = False):
+    """The constant k with a = k * b, or ``None`` if there is none.
+
+    The constant is read off one term of ``b`` and then confirmed by expanding
+    (or reducing) ``a - k * b`` to zero.
+
+    Examples
+    --------
+    >>> proportionality(-2 * S.x + 4 * S.y, S.x - 2 * S.y)
+    -2
+    >>> proportionality(S.x, S.y) is None
+    True
+    """
+    reduce = reduce_unit_norm if modulo_unit_norm else sp.expand
+    a, b = reduce(a), reduce(b)
+    if b == 0:
+        return None if a != 0 else sp.Integer(1)
+    gens = sorted((a.free_symbols | b.free_symbols), key=str)
+    pb = sp.Poly(b, *gens) if gens else None
+    if pb is None:
+        k = sp.nsimplify(a / b)
+    else:
+        monom, coeff = pb.terms()[0]
+        pa = sp.Poly(a, *gens)
+        k = sp.nsimplify(sp.radsimp(pa.coeff_monomial(monom) / coeff))
+    if k == 0 or reduce(a - k * b) != 0:
+        return None
+    return k
+
+
+def rotation_defect(R) -> sp.Matrix:
+    """R^T R - I with the unit-norm relation *not* applied (zero iff R is orthogonal).
+
+    Used to show that the paper's R is a rotation only on the unit sphere of
+    quaternions.
+    """
+    return (R.T * R - sp.eye(3)).applyfunc(sp.expand)

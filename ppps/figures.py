@@ -1,0 +1,150 @@
+"""Figures of the study: one fixed style, functions that take data and return a figure.
+
+Colours follow the paper's Figure 1: actuated joints blue, passive joints
+white/grey, the mobile platform green.  Notebooks choose captions; these
+functions only draw.
+"""
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg") if matplotlib.get_backend().lower() == "agg" else None
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .design import Design  # noqa: E402
+from .geometry import base_points, leg_frame, platform_points, rotation_matrix  # noqa: E402
+from .kinematics import inverse_kinematics, validate_pose  # noqa: E402
+
+__all__ = ["STYLE", "COLORS", "apply_style", "robot_figure", "draw_robot", "draw_platform"]
+
+COLORS = {
+    "actuated": "#1f5fbf",
+    "passive": "#8c8c8c",
+    "passive_face": "#ffffff",
+    "platform": "#2ca02c",
+    "platform_face": "#9be39b",
+    "base": "#444444",
+    "accent": "#d62728",
+    "surface_a": "#1f77b4",
+    "surface_b": "#ff7f0e",
+}
+
+#: Fixed rcParams: the same size, fonts and metadata in every build.
+STYLE = {
+    "figure.figsize": (7.0, 5.0),
+    "figure.dpi": 110,
+    "savefig.dpi": 110,
+    "font.size": 11,
+    "axes.titlesize": 12,
+    "axes.labelsize": 11,
+    "legend.fontsize": 9,
+    "svg.hashsalt": "ppps",
+    "svg.fonttype": "path",
+    "path.simplify": True,
+}
+
+
+def apply_style():
+    """Set the study's matplotlib style (called on import; safe to call again)."""
+    plt.rcParams.update(STYLE)
+
+
+apply_style()
+
+
+def _np(v):
+    return np.array([float(c) for c in v], dtype=float)
+
+
+def _box(ax, centre, axis, color, face, size=0.12):
+    """A small prismatic-joint block: a square marker around ``centre`` along ``axis``."""
+    ax.scatter(*centre, s=110, marker="s", facecolor=face, edgecolor=color, linewidth=1.6,
+               depthshade=False, zorder=5)
+
+
+def draw_platform(ax, design: Design, pose, *, color=None, face=None, alpha=0.55, labels=True,
+                  linewidth=2.0):
+    """Draw the platform triangle at ``pose`` on a 3-D axis; return its vertices (3 x 3 array)."""
+    p = validate_pose(pose)
+    R = rotation_matrix((p["q1"], p["q2"], p["q3"], p["q4"]))
+    P = np.array([p["x"], p["y"], p["z"]])
+    C = np.array([R @ _np(V) + P for V in platform_points(design)])
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+    poly = Poly3DCollection([C], facecolor=face or COLORS["platform_face"], edgecolor=color or COLORS["platform"],
+                            linewidth=linewidth, alpha=alpha)
+    ax.add_collection3d(poly)
+    ax.scatter(*C.T, s=28, color=color or COLORS["platform"], depthshade=False, zorder=6)
+    if labels:
+        for i, c in enumerate(C, start=1):
+            ax.text(c[0], c[1], c[2] + 0.12, f"$C_{i}$", color="black", fontsize=11, ha="center")
+    return C
+
+
+def draw_robot(ax, design: Design, pose, *, labels=True, rail=0.9):
+    """Draw the whole robot (base, legs, platform) at ``pose`` on a 3-D axis.
+
+    Each leg i starts at A_i, moves along its frame's y axis by rho_iy and its
+    z axis by rho_iz (actuated, blue), then along its x axis to C_i (passive,
+    grey).  Rails of the actuated joints are drawn dashed, of length ``2*rail``.
+    """
+    joints = inverse_kinematics(design, pose)
+    A = [_np(a) for a in base_points(design)]
+    base = np.array(A + [A[0]])
+    ax.plot(*base.T, color=COLORS["base"], linewidth=1.2, linestyle=":")
+    for i in (1, 2, 3):
+        F = np.array(leg_frame(design, i).evalf(), dtype=float)
+        ex, ey, ez = F[:, 0], F[:, 1], F[:, 2]
+        a = A[i - 1]
+        ry, rz, rx = joints[f"rho{i}y"], joints[f"rho{i}z"], joints[f"rho{i}x"]
+        b = a + ry * ey
+        d = b + rz * ez
+        c = F @ np.array([rx, ry, rz])
+        for start, axis in ((a, ey), (b, ez)):
+            seg = np.array([start - rail * axis, start + rail * axis])
+            ax.plot(*seg.T, color=COLORS["actuated"], linewidth=1.0, linestyle="--", alpha=0.7)
+        ax.plot(*np.array([a, b, d]).T, color=COLORS["actuated"], linewidth=3.0)
+        _box(ax, b, ey, COLORS["actuated"], COLORS["actuated"])
+        _box(ax, d, ez, COLORS["actuated"], COLORS["actuated"])
+        ax.plot(*np.array([d, c]).T, color=COLORS["passive"], linewidth=2.5)
+        _box(ax, (d + c) / 2, ex, COLORS["passive"], COLORS["passive_face"])
+        ax.scatter(*a, s=40, color=COLORS["base"], marker="^", depthshade=False)
+        if labels:
+            ax.text(a[0] * 1.08, a[1] * 1.08, a[2] - 0.25, f"$A_{i}$", fontsize=11, ha="center")
+    C = draw_platform(ax, design, pose, labels=labels)
+    return C
+
+
+def robot_figure(design: Design, pose, *, title=None, elev=28, azim=-60):
+    """A 3-D drawing of the robot at ``pose`` (the paper's Figure 1 at the home pose).
+
+    Examples
+    --------
+    >>> from ppps import paper_design, home_pose
+    >>> fig = robot_figure(paper_design(), home_pose(paper_design()))
+    >>> len(fig.axes)
+    1
+    """
+    fig = plt.figure(figsize=(7.0, 5.6))
+    ax = fig.add_subplot(projection="3d")
+    draw_robot(ax, design, pose)
+    r = float(design.base_radius) * 1.1
+    ax.set_xlim(-r, r)
+    ax.set_ylim(-r, r)
+    ax.set_zlim(-1.0, 1.0)
+    ax.set_box_aspect((1, 1, 0.45))
+    ax.set_xlabel("$x$")
+    ax.set_ylabel("$y$")
+    ax.set_zlabel("$z$")
+    ax.view_init(elev=elev, azim=azim)
+    from matplotlib.lines import Line2D
+    handles = [Line2D([], [], color=COLORS["actuated"], lw=3, label="actuated prismatic joints"),
+               Line2D([], [], color=COLORS["passive"], lw=2.5, marker="s", markerfacecolor="white",
+                      label="passive prismatic joints"),
+               Line2D([], [], color=COLORS["platform"], lw=2, label="mobile platform")]
+    ax.legend(handles=handles, loc="upper left", frameon=False)
+    if title:
+        ax.set_title(title)
+    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.02, top=0.98)
+    return fig

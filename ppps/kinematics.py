@@ -1,0 +1,162 @@
+"""Constraint equations and inverse kinematics (paper, section 2.1, Eqs. (12)-(17)).
+
+Each platform vertex C_i, written in leg i's frame, must equal the leg's joint
+vector [rho_ix, rho_iy, rho_iz].  The y and z components involve only the
+actuated joints and give the six constraint equations; the x components give
+the passive joints.
+"""
+from __future__ import annotations
+
+import functools
+import math
+import numbers
+
+import numpy as np
+import sympy as sp
+
+from . import symbols as S
+from .design import Design
+from .geometry import vertices_in_leg_frames
+
+__all__ = [
+    "UNIT_TOLERANCE", "constraint_equations", "passive_joint_expressions",
+    "inverse_kinematics", "home_pose", "validate_pose",
+]
+
+#: Largest accepted deviation | |q|^2 - 1 | for a numeric pose.
+UNIT_TOLERANCE = 1e-9
+
+_POSE_KEYS = tuple(str(s) for s in S.pose)
+
+
+def constraint_equations(design: Design) -> list:
+    """The six constraint equations, each an expression equal to zero (Eqs. (12)-(17)).
+
+    Derived from C_i = R V_i + P written in the leg frames: entry ``2(i-1)``
+    is ``rho_iy - (y component)``, entry ``2(i-1)+1`` is ``rho_iz - (z component)``,
+    for legs i = 1, 2, 3, the paper's order.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> constraint_equations(paper_design())[:2]
+    [rho1y - y, rho1z - z]
+    """
+    return list(_constraint_equations(design))
+
+
+@functools.lru_cache(maxsize=None)
+def _constraint_equations(design: Design) -> tuple:
+    eqs = []
+    for i, c in zip((1, 2, 3), vertices_in_leg_frames(design)):
+        eqs.append(sp.expand(S.rho[i]["y"] - c[1]))
+        eqs.append(sp.expand(S.rho[i]["z"] - c[2]))
+    return tuple(eqs)
+
+
+def passive_joint_expressions(design: Design) -> dict:
+    """The passive joints rho_ix as functions of the pose (x components in the leg frames).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> passive_joint_expressions(paper_design())[S.rho1x]
+    x
+    """
+    return {S.rho[i]["x"]: c[0] for i, c in zip((1, 2, 3), vertices_in_leg_frames(design))}
+
+
+@functools.lru_cache(maxsize=None)
+def _joint_function(design: Design):
+    legs = vertices_in_leg_frames(design)
+    exprs = [legs[i][k] for i in range(3) for k in range(3)]
+    return sp.lambdify(S.pose, exprs, "numpy")
+
+
+def validate_pose(pose) -> dict:
+    """Check a numeric pose and return it as ``{name: float}``.
+
+    Raises
+    ------
+    TypeError
+        If ``pose`` is not a mapping.
+    ValueError
+        On a missing or unknown key, a non-real or non-finite value, or a
+        quaternion whose squared norm differs from one by more than
+        :data:`UNIT_TOLERANCE`.
+    """
+    if not hasattr(pose, "keys"):
+        raise TypeError(f"a pose is a dict with keys {', '.join(_POSE_KEYS)}; got {type(pose).__name__}")
+    given = {str(k): v for k, v in pose.items()}
+    missing = [k for k in _POSE_KEYS if k not in given]
+    unknown = [k for k in given if k not in _POSE_KEYS]
+    if missing or unknown:
+        raise ValueError(
+            "a pose has exactly the keys " + ", ".join(_POSE_KEYS)
+            + (f"; missing: {', '.join(missing)}" if missing else "")
+            + (f"; unknown: {', '.join(unknown)}" if unknown else ""))
+    out = {}
+    for k in _POSE_KEYS:
+        v = given[k]
+        if isinstance(v, bool) or not isinstance(v, (numbers.Real, sp.Basic, np.floating, np.integer)):
+            raise TypeError(f"pose[{k!r}] must be a real number, got {v!r}")
+        try:
+            f = float(v)
+        except TypeError:
+            raise TypeError(f"pose[{k!r}] must be a real number, got {v!r}") from None
+        if not math.isfinite(f):
+            raise ValueError(f"pose[{k!r}] must be finite, got {v!r}")
+        out[k] = f
+    norm2 = sum(out[k] ** 2 for k in ("q1", "q2", "q3", "q4"))
+    if abs(norm2 - 1) > UNIT_TOLERANCE:
+        raise ValueError(
+            f"the quaternion (q1, q2, q3, q4) must be a unit quaternion: q1^2+q2^2+q3^2+q4^2 = {norm2!r}, "
+            f"allowed deviation from 1 is {UNIT_TOLERANCE}")
+    return out
+
+
+def inverse_kinematics(design: Design, pose) -> dict:
+    """The nine joint values reaching a numeric pose.
+
+    Parameters
+    ----------
+    design : Design
+    pose : dict
+        ``{x, y, z, q1, q2, q3, q4}`` (names or symbols as keys); the
+        quaternion must be unit to within :data:`UNIT_TOLERANCE`.
+
+    Returns
+    -------
+    dict
+        ``{"rho1x": ..., ..., "rho3z": ...}`` as floats.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> ik = inverse_kinematics(paper_design(),
+    ...     dict(x=3**-0.5, y=0, z=0, q1=1, q2=0, q3=0, q4=0))
+    >>> [round(ik[k], 12) + 0.0 for k in ("rho1y", "rho2y", "rho3z")]
+    [0.0, 0.0, 0.0]
+    """
+    if not isinstance(design, Design):
+        raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
+    p = validate_pose(pose)
+    values = _joint_function(design)(*(p[k] for k in _POSE_KEYS))
+    return {str(s): float(v) for s, v in zip(S.joints, values)}
+
+
+def home_pose(design: Design) -> dict:
+    """The "home" pose of the paper's Figure 1, as exact SymPy numbers.
+
+    The platform lies in the base plane (z = 0), unrotated (q = 1), with its
+    centroid on the z axis.  Its vertex C1 is then at x = edge / sqrt(3);
+    for the paper's design (edge 1) this is the caption's x = 1/sqrt(3), y = z = 0.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> home_pose(paper_design())["x"]
+    sqrt(3)/3
+    """
+    return {"x": design.edge / sp.sqrt(3), "y": sp.Integer(0), "z": sp.Integer(0),
+            "q1": sp.Integer(1), "q2": sp.Integer(0), "q3": sp.Integer(0), "q4": sp.Integer(0)}

@@ -1,0 +1,125 @@
+"""Validation of the notebooks' papermill parameters.
+
+Every notebook passes its parameters through :func:`validate` before it
+computes anything.  A bad value raises :class:`ParameterError`, whose message
+is one line naming the parameter and what is accepted; the build driver
+prints that line.
+
+Examples
+--------
+>>> p = validate(edge=1, leg_angles_deg=[0, 120, -120], seed=1)
+>>> p.design.edge
+1
+>>> validate(edge=-1)
+Traceback (most recent call last):
+...
+ppps.params.ParameterError: parameter 'edge' = -1 is not accepted: must be positive; expected a positive number (platform edge length)
+"""
+from __future__ import annotations
+
+import numbers
+
+from .design import Design
+
+__all__ = ["ParameterError", "RunParameters", "validate", "SPECIFICATIONS"]
+
+
+class ParameterError(ValueError):
+    """A notebook parameter has a bad value; the message is one line."""
+
+
+def _integer(low, high=None):
+    def check(v):
+        if isinstance(v, bool) or not isinstance(v, numbers.Integral):
+            raise ValueError(f"must be an integer, got {type(v).__name__}")
+        if v < low or (high is not None and v > high):
+            raise ValueError(f"must be an integer from {low}" + (f" to {high}" if high is not None else " up"))
+        return int(v)
+    return check
+
+
+def _real(positive=False):
+    def check(v):
+        if isinstance(v, bool) or not isinstance(v, numbers.Real):
+            raise ValueError(f"must be a number, got {type(v).__name__}")
+        if v != v or v in (float("inf"), float("-inf")):
+            raise ValueError("must be finite")
+        if positive and not v > 0:
+            raise ValueError("must be positive")
+        return v
+    return check
+
+
+def _text(v):
+    if not isinstance(v, str) or not v.strip():
+        raise ValueError("must be a non-empty string")
+    return v
+
+
+#: name -> (checker, what is accepted).  Chapters' parameters are declared here.
+SPECIFICATIONS = {
+    "edge": (_real(positive=True), "a positive number (platform edge length)"),
+    "leg_angles_deg": (None, "three distinct angles in degrees, e.g. [0, 120, -120]"),
+    "base_radius": (_real(positive=True), "a positive number (distance of A_i from the origin)"),
+    "design_name": (_text, "a short name for the design"),
+    "seed": (_integer(0, 2**32 - 1), "an integer from 0 to 2**32 - 1"),
+    "n_random": (_integer(1, 10_000), "an integer from 1 to 10000 (random test points)"),
+}
+
+
+class RunParameters:
+    """Validated parameters of a run, and the design they describe."""
+
+    def __init__(self, values: dict, design: Design):
+        self.values = values
+        self.design = design
+
+    def __getattr__(self, name):
+        try:
+            return self.__dict__["values"][name]
+        except KeyError:
+            raise AttributeError(name) from None
+
+    def _repr_markdown_(self):
+        rows = "\n".join(f"| `{k}` | `{v!r}` |" for k, v in self.values.items())
+        return f"This page was computed with these parameters:\n\n| parameter | value |\n|---|---|\n{rows}\n"
+
+
+def validate(**values) -> RunParameters:
+    """Check notebook parameters; return them with the :class:`~ppps.Design` they describe.
+
+    The design fields (``edge``, ``leg_angles_deg``, ``base_radius``,
+    ``design_name``) default to the paper's values when not given.
+
+    Raises
+    ------
+    ParameterError
+        For an unknown name or a bad value (one line naming the parameter and what is accepted).
+    """
+    for name in values:
+        if name not in SPECIFICATIONS:
+            raise ParameterError(
+                f"unknown parameter {name!r}; accepted parameters: {', '.join(sorted(SPECIFICATIONS))}")
+    clean = {}
+    for name, v in values.items():
+        check, accepted = SPECIFICATIONS[name]
+        if check is None:
+            clean[name] = v
+            continue
+        try:
+            clean[name] = check(v)
+        except ValueError as exc:
+            raise ParameterError(f"parameter {name!r} = {v!r} is not accepted: {exc}; expected {accepted}") from None
+    design_fields = {k: clean[k] for k in ("edge", "leg_angles_deg", "base_radius") if k in clean}
+    if "leg_angles_deg" in design_fields:
+        a = design_fields["leg_angles_deg"]
+        if isinstance(a, (list, tuple)):
+            design_fields["leg_angles_deg"] = tuple(a)
+    try:
+        design = Design(**design_fields, name=clean.get("design_name", "paper"))
+    except ValueError as exc:
+        field_name = next((k for k in design_fields if str(exc).startswith(k)), "design")
+        raise ParameterError(
+            f"parameter {field_name!r} = {values.get(field_name)!r} is not accepted: {exc}; "
+            f"expected {SPECIFICATIONS.get(field_name, (None, 'a valid design'))[1]}") from None
+    return RunParameters(clean, design)

@@ -1,0 +1,98 @@
+"""Recording a chapter's verdict on an item of the paper.
+
+A chapter calls :func:`verdict` once per registry item it checks.  Each call
+shows the verdict in the page and appends it to a machine-readable sidecar,
+``<executed notebook>.records.json``, whose path the build driver passes in
+the environment variable ``PPPS_RECORD_FILE``.  Run interactively (no such
+variable), the records are kept in :data:`RECORDS` only.
+"""
+from __future__ import annotations
+
+import json
+import os
+
+from .paper import VERDICTS, item
+
+__all__ = ["verdict", "RECORDS", "RECORD_FILE_VARIABLE"]
+
+RECORD_FILE_VARIABLE = "PPPS_RECORD_FILE"
+#: The records made so far in this process.
+RECORDS: list = []
+
+
+def _jsonable(value):
+    if isinstance(value, dict):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, (bool, int, float, str)) or value is None:
+        return value
+    return str(value)
+
+
+class _Shown:
+    """What :func:`verdict` returns: shows one line in the page."""
+
+    def __init__(self, record):
+        self.record = record
+
+    def _repr_markdown_(self):
+        r = self.record
+        it = item(r["item"])
+        text = f"**Verdict — {it.location}:** {r['verdict']}"
+        if r.get("constant") is not None:
+            text += f" (constant ${r['constant']}$)"
+        if r.get("remark"):
+            text += f". {r['remark']}"
+        return text
+
+    def __repr__(self):
+        return self._repr_markdown_()
+
+
+def verdict(item_id: str, verdict: str, *, evidence=None, derived: str | None = None,
+            constant=None, remark: str | None = None, anchor: str | None = None):
+    """Record and show the verdict of this chapter on one item of the paper.
+
+    Parameters
+    ----------
+    item_id : str
+        An id from :data:`ppps.paper.ITEMS`.
+    verdict : str
+        One of :data:`ppps.paper.VERDICTS`.
+    evidence : dict, optional
+        Numbers and expressions backing the verdict (JSON-friendly; other
+        values are stored as strings).
+    derived : str, optional
+        The derived form, in LaTeX.
+    constant : optional
+        For "up to a constant": the constant c with printed = c * derived.
+    remark : str, optional
+        A remark or erratum on the paper's text, notation, caption or figure.
+    anchor : str, optional
+        The label of the section of the page that proves it.
+
+    Raises
+    ------
+    KeyError
+        For an unknown item id.
+    ValueError
+        For an unknown verdict, or "up to a constant" without the constant.
+    """
+    it = item(item_id)
+    if verdict not in VERDICTS:
+        raise ValueError(f"verdict must be one of {', '.join(map(repr, VERDICTS))}; got {verdict!r}")
+    if verdict == "up to a constant" and constant is None:
+        raise ValueError("a verdict 'up to a constant' must say which constant")
+    if verdict == "holds with a remark" and not remark:
+        raise ValueError("a verdict 'holds with a remark' must give the remark")
+    rec = _jsonable({
+        "item": it.id, "verdict": verdict, "constant": None if constant is None else str(constant),
+        "derived": derived, "remark": remark, "anchor": anchor, "evidence": evidence or {},
+    })
+    RECORDS.append(rec)
+    path = os.environ.get(RECORD_FILE_VARIABLE)
+    if path:
+        with open(path, "w", encoding="utf-8") as fh:
+            json.dump(RECORDS, fh, indent=1, sort_keys=True)
+    return _Shown(rec)
