@@ -9,7 +9,8 @@ from .design import Design, paper_design
 from .geometry import (base_points, leg_frame, platform_points, quaternion_from_matrix,
                        rotation_matrix, vertices, vertices_in_leg_frames)
 from .kinematics import (constraint_equations, home_pose, inverse_kinematics,
-                         passive_joint_expressions, validate_pose)
+                         passive_joint_expressions, validate_pose, random_poses,
+                         constraint_residuals)
 
 __version__ = "0.1.0"
 
@@ -17,5 +18,5 @@ __all__ = [
     "symbols", "Design", "paper_design", "rotation_matrix", "leg_frame", "base_points",
     "platform_points", "vertices", "vertices_in_leg_frames", "quaternion_from_matrix",
     "constraint_equations", "passive_joint_expressions", "inverse_kinematics", "home_pose",
-    "validate_pose",
+    "validate_pose", "random_poses", "constraint_residuals",
 ]

@@ -86,3 +86,55 @@ def rotation_defect(R) -> sp.Matrix:
     quaternions.
     """
     return (R.T * R - sp.eye(3)).applyfunc(sp.expand)
+
+
+class Comparison:
+    """Outcome of comparing a printed form with a derived one (see :func:`compare_printed`)."""
+
+    def __init__(self, verdict, constant=None, needs_unit_norm=False):
+        self.verdict = verdict
+        self.constant = constant
+        self.needs_unit_norm = needs_unit_norm
+
+    def __repr__(self):
+        extra = f", constant={self.constant}" if self.constant not in (None, 1) else ""
+        return f"Comparison({self.verdict!r}{extra}, needs_unit_norm={self.needs_unit_norm})"
+
+
+def compare_printed(printed, derived, modulo_unit_norm: bool = True) -> Comparison:
+    """Compare a printed expression (or matrix) with the derived one.
+
+    Returns ``"exact"`` when ``printed - derived`` expands to zero,
+    ``"up to a constant"`` (with the constant c such that printed = c * derived)
+    when they are proportional, and ``"differs"`` otherwise.  With
+    ``modulo_unit_norm`` the same questions are asked modulo the unit-norm
+    relation when plain expansion fails, and ``needs_unit_norm`` says so.
+
+    Examples
+    --------
+    >>> compare_printed(-2 * S.x, S.x)
+    Comparison('up to a constant', constant=-2, needs_unit_norm=False)
+    >>> compare_printed(S.q1**2, 1 - S.q2**2 - S.q3**2 - S.q4**2)
+    Comparison('exact', needs_unit_norm=True)
+    """
+    if isinstance(printed, sp.MatrixBase) or isinstance(derived, sp.MatrixBase):
+        a, b = sp.Matrix(printed), sp.Matrix(derived)
+        if a.shape != b.shape:
+            return Comparison("differs")
+        if all(sp.expand(e) == 0 for e in a - b):
+            return Comparison("exact", 1)
+        if modulo_unit_norm and all(reduce_unit_norm(e) == 0 for e in a - b):
+            return Comparison("exact", 1, True)
+        return Comparison("differs")
+    if sp.expand(printed - derived) == 0:
+        return Comparison("exact", 1)
+    k = proportionality(printed, derived)
+    if k is not None:
+        return Comparison("up to a constant", k)
+    if modulo_unit_norm:
+        if reduce_unit_norm(printed - derived) == 0:
+            return Comparison("exact", 1, True)
+        k = proportionality(printed, derived, modulo_unit_norm=True)
+        if k is not None:
+            return Comparison("up to a constant", k, True)
+    return Comparison("differs")

@@ -17,7 +17,7 @@ from .design import Design  # noqa: E402
 from .geometry import base_points, leg_frame, platform_points, rotation_matrix  # noqa: E402
 from .kinematics import inverse_kinematics, validate_pose  # noqa: E402
 
-__all__ = ["STYLE", "COLORS", "apply_style", "robot_figure", "draw_robot", "draw_platform"]
+__all__ = ["STYLE", "COLORS", "apply_style", "publish", "robot_figure", "draw_robot", "draw_platform"]
 
 COLORS = {
     "actuated": "#1f5fbf",
@@ -52,6 +52,18 @@ def apply_style():
 
 
 apply_style()
+
+
+def publish(name: str, fig) -> None:
+    """Glue ``fig`` under ``name`` for a ``{glue:figure}`` directive, and close it.
+
+    Closing keeps the notebook's inline backend from showing the figure a
+    second time, uncaptioned, under the code cell.
+    """
+    from myst_nb import glue
+
+    glue(name, fig, display=False)
+    plt.close(fig)
 
 
 def _np(v):
@@ -111,12 +123,12 @@ def draw_robot(ax, design: Design, pose, *, labels=True, rail=0.9):
         _box(ax, (d + c) / 2, ex, COLORS["passive"], COLORS["passive_face"])
         ax.scatter(*a, s=40, color=COLORS["base"], marker="^", depthshade=False)
         if labels:
-            ax.text(a[0] * 1.08, a[1] * 1.08, a[2] - 0.25, f"$A_{i}$", fontsize=11, ha="center")
+            ax.text(a[0] * 1.18, a[1] * 1.18, a[2] - 0.45, f"$A_{i}$", fontsize=12, ha="center")
     C = draw_platform(ax, design, pose, labels=labels)
     return C
 
 
-def robot_figure(design: Design, pose, *, title=None, elev=28, azim=-60):
+def robot_figure(design: Design, pose, *, title=None, elev=24, azim=-72):
     """A 3-D drawing of the robot at ``pose`` (the paper's Figure 1 at the home pose).
 
     Examples

@@ -20,7 +20,7 @@ from .geometry import vertices_in_leg_frames
 
 __all__ = [
     "UNIT_TOLERANCE", "constraint_equations", "passive_joint_expressions",
-    "inverse_kinematics", "home_pose", "validate_pose",
+    "inverse_kinematics", "home_pose", "validate_pose", "random_poses", "constraint_residuals",
 ]
 
 #: Largest accepted deviation | |q|^2 - 1 | for a numeric pose.
@@ -160,3 +160,59 @@ def home_pose(design: Design) -> dict:
     """
     return {"x": design.edge / sp.sqrt(3), "y": sp.Integer(0), "z": sp.Integer(0),
             "q1": sp.Integer(1), "q2": sp.Integer(0), "q3": sp.Integer(0), "q4": sp.Integer(0)}
+
+
+def random_poses(rng, n: int, position_scale: float = 1.0) -> list:
+    """``n`` random poses: positions uniform in a cube, orientations uniform on SO(3), q1 >= 0.
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+    n : int
+    position_scale : float
+        Half-width of the cube for x, y, z.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> p = random_poses(np.random.default_rng(0), 2)
+    >>> len(p), sorted(p[0])
+    (2, ['q1', 'q2', 'q3', 'q4', 'x', 'y', 'z'])
+    """
+    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 0:
+        raise ValueError(f"n must be a non-negative integer, got {n!r}")
+    poses = []
+    for _ in range(n):
+        q = rng.normal(size=4)
+        q /= np.linalg.norm(q)
+        if q[0] < 0:
+            q = -q
+        xyz = rng.uniform(-position_scale, position_scale, size=3)
+        poses.append(dict(zip(_POSE_KEYS, [float(v) for v in np.concatenate([xyz, q])])))
+    return poses
+
+
+@functools.lru_cache(maxsize=None)
+def _residual_function(design: Design):
+    return sp.lambdify(S.pose + S.joints, list(_constraint_equations(design)), "numpy")
+
+
+def constraint_residuals(design: Design, pose, joints) -> np.ndarray:
+    """The six constraint equations (Eqs. (12)-(17)) evaluated at a numeric pose and joint values.
+
+    All six vanish (to rounding) exactly when the joints reach the pose.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> d = paper_design(); pose = dict(x=0.1, y=0.2, z=0.3, q1=1, q2=0, q3=0, q4=0)
+    >>> float(abs(constraint_residuals(d, pose, inverse_kinematics(d, pose))).max()) < 1e-12
+    True
+    """
+    p = validate_pose(pose)
+    j = {str(k): float(v) for k, v in joints.items()}
+    missing = [str(s) for s in S.joints if str(s) not in j]
+    if missing:
+        raise ValueError(f"joints is missing {', '.join(missing)}")
+    f = _residual_function(design)
+    return np.array(f(*(p[k] for k in _POSE_KEYS), *(j[str(s)] for s in S.joints)), dtype=float)

@@ -22,7 +22,8 @@ import sympy as sp
 
 from . import symbols as S
 
-__all__ = ["Item", "ITEMS", "item", "items_for", "VERDICTS",
+__all__ = ["Item", "ITEMS", "item", "items_for", "VERDICTS", "printed_leg_origins",
+           "printed_vertices_from_joints", "printed_platform_points", "printed_home_pose",
            "printed_rotation_matrix", "printed_constraint_equations",
            "printed_equal_height_quadratic", "printed_det_A_factors",
            "printed_singularity_surfaces", "printed_self_motion_orientations",
@@ -183,6 +184,32 @@ def items_for(chapter: str) -> list:
 _r3 = sp.sqrt(3)
 x, y, z, q1, q2, q3, q4 = S.pose
 r1y, r1z, r2y, r2z, r3y, r3z = S.actuated
+
+
+def printed_leg_origins() -> list:
+    """Eqs. (1)-(3) as printed: the leg origins A_i."""
+    return [sp.Matrix([2, 0, 0]), sp.Matrix([-1, _r3, 0]), sp.Matrix([-1, -_r3, 0])]
+
+
+def printed_vertices_from_joints() -> list:
+    """Eqs. (4)-(6) as printed: C_i in the world from the joints of leg i."""
+    r = S.rho
+    return [
+        sp.Matrix([r[1]["x"], r[1]["y"], r[1]["z"]]),
+        sp.Matrix([-r[2]["x"]/2 - _r3*r[2]["y"]/2, _r3*r[2]["x"]/2 - r[2]["y"]/2, r[2]["z"]]),
+        sp.Matrix([-r[3]["x"]/2 + _r3*r[3]["y"]/2, -_r3*r[3]["x"]/2 - r[3]["y"]/2, r[3]["z"]]),
+    ]
+
+
+def printed_platform_points() -> list:
+    """Eqs. (7)-(9) as printed: the platform vertices V_i in the moving frame."""
+    h = _r3 / 2
+    return [sp.Matrix([0, 0, 0]), sp.Matrix([-h, sp.Rational(1, 2), 0]), sp.Matrix([-h, -sp.Rational(1, 2), 0])]
+
+
+def printed_home_pose() -> dict:
+    """The pose given in the caption of Figure 1."""
+    return {"x": 1/_r3, "y": 0, "z": 0, "q1": 1, "q2": 0, "q3": 0, "q4": 0}
 
 
 def printed_rotation_matrix() -> sp.Matrix:

@@ -80,9 +80,17 @@ class RunParameters:
         except KeyError:
             raise AttributeError(name) from None
 
-    def _repr_markdown_(self):
-        rows = "\n".join(f"| `{k}` | `{v!r}` |" for k, v in self.values.items())
-        return f"This page was computed with these parameters:\n\n| parameter | value |\n|---|---|\n{rows}\n"
+    def _repr_html_(self):
+        import html
+
+        rows = "".join(f"<tr><td><code>{html.escape(k)}</code></td><td><code>{html.escape(repr(v))}</code></td></tr>"
+                       for k, v in self.values.items())
+        return ("<p>This page was computed with these parameters:</p>"
+                f"<table class='ppps-parameters'><thead><tr><th>parameter</th><th>value</th></tr></thead>"
+                f"<tbody>{rows}</tbody></table>")
+
+    def __repr__(self):
+        return "RunParameters(" + ", ".join(f"{k}={v!r}" for k, v in self.values.items()) + ")"
 
 
 def validate(**values) -> RunParameters:

@@ -10,6 +10,8 @@ Examples
 (x, q1, rho2y)
 >>> S.actuated
 (rho1y, rho1z, rho2y, rho2z, rho3y, rho3z)
+>>> import sympy; sympy.latex(S.rho2y)
+'\\rho_{2y}'
 """
 from __future__ import annotations
 
@@ -30,10 +32,19 @@ position = (x, y, z)
 quaternion = (q1, q2, q3, q4)
 pose = position + quaternion
 
+
+
+class JointSymbol(sp.Symbol):
+    """A joint variable: prints as ``rho1y`` in code and as the paper's rho_{1y} in LaTeX."""
+
+    def _latex(self, printer):
+        return r"\rho_{%s}" % self.name[3:]
+
+
 _joint_names = [f"rho{i}{a}" for i in (1, 2, 3) for a in "xyz"]
 (rho1x, rho1y, rho1z,
  rho2x, rho2y, rho2z,
- rho3x, rho3y, rho3z) = sp.symbols(" ".join(_joint_names), real=True)
+ rho3x, rho3y, rho3z) = (JointSymbol(n, real=True) for n in _joint_names)
 
 #: Every joint variable, leg by leg: rho[i][a] for leg i in 1..3 and axis a in "xyz".
 rho = {

@@ -1,0 +1,56 @@
+# Jupyter Book 1.x configuration of the 3-PPPS self-motion study.
+# Pages live in book/; paths below are relative to book/.
+title: "Self-motion of the 3-PPPS robot: a reproducible study"
+author: "The 3-PPPS study contributors"
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns: ["_build", "**.ipynb_checkpoints", "*.records.json"]
+
+execute:
+  # papermill has already executed every notebook (python -m ppps.book); never re-execute here.
+  execute_notebooks: "off"
+
+bibtex_bibfiles:
+  - references.bib
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - dollarmath
+    - colon_fence
+    - deflist
+    - substitution
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  use_download_button: false
+  home_page_in_navbar: true
+  extra_footer: "Re-derivation of arXiv:1806.03951 with open tools. Built by <code>python -m ppps.book</code>."
+
+launch_buttons:
+  notebook_interface: ""
+  binderhub_url: ""
+  colab_url: ""
+  thebe: false
+
+latex:
+  use_jupyterbook_latex: false
+
+sphinx:
+  extra_extensions:
+    - sphinx-mathjax-offline
+  config:
+    numfig: true
+    numfig_format:
+      figure: "Figure %s"
+      table: "Table %s"
+    math_numfig: true
+    bibtex_reference_style: author_year
+    bibtex_default_style: plain
+    nb_output_stderr: remove-warn
+    nb_render_markdown_format: myst
+    html_last_updated_fmt: ""
+    suppress_warnings: []

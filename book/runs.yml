@@ -1,0 +1,11 @@
+# The run plan: each run executes a template notebook with papermill parameters.
+# `python -m ppps.book` executes every run into book/<output>.ipynb, then builds the book.
+runs:
+  - template: notebooks/01-geometry.ipynb
+    output: 01-geometry
+    parameters:
+      edge: 1
+      leg_angles_deg: [0, 120, -120]
+      design_name: paper
+      seed: 2018
+      n_random: 25

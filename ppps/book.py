@@ -1,0 +1,371 @@
+"""The build driver: run the notebooks with papermill, then build the book strictly.
+
+Usage::
+
+    python -m ppps.book                 # run what changed, build _build/html
+    python -m ppps.book --force         # re-execute every notebook
+    python -m ppps.book --only 01-geometry --set seed=7   # rerun one chapter with other parameters
+    python -m ppps.book --no-html       # execute notebooks only
+
+The run plan ``book/runs.yml`` lists runs: a template notebook, an output
+name and papermill parameters.  Each run is executed from ``book/`` with the
+repository on ``PYTHONPATH``; its executed notebook lands at
+``book/<output>.ipynb`` and its verdicts at ``book/<output>.records.json``.
+A run whose cache key (template, parameters, ``ppps`` sources, environment)
+is unchanged is not executed again.
+
+The HTML is built in a staging folder and replaces ``_build/html`` only when
+every notebook ran and the strict build (``-W -n --keep-going``) passed; on
+any failure ``_build/html`` is left exactly as the last good build.
+"""
+from __future__ import annotations
+
+import argparse
+import concurrent.futures as cf
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+BOOK = ROOT / "book"
+BUILD = ROOT / "_build"
+HTML = BUILD / "html"
+STAGING = BUILD / ".staging"
+FAILED = BUILD / "failed"
+CACHE = BUILD / ".cache"
+RUN_TOKEN = "@run@"
+EXECUTION_TIMEOUT = 900
+
+__all__ = ["Run", "load_plan", "cache_key", "execute_run", "build", "main"]
+
+
+class PlanError(ValueError):
+    """The run plan is malformed; the message is one line."""
+
+
+@dataclass
+class Run:
+    """One execution of a template notebook with papermill parameters."""
+
+    template: Path
+    output: str
+    parameters: dict = field(default_factory=dict)
+
+    @property
+    def executed(self) -> Path:
+        return BOOK / f"{self.output}.ipynb"
+
+    @property
+    def records(self) -> Path:
+        return BOOK / f"{self.output}.records.json"
+
+
+def load_plan(path: Path | None = None) -> list[Run]:
+    """Read and check the run plan (``book/runs.yml``)."""
+    path = Path(path or BOOK / "runs.yml")
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    except FileNotFoundError:
+        raise PlanError(f"no run plan at {path}") from None
+    entries = data.get("runs")
+    if not isinstance(entries, list) or not entries:
+        raise PlanError(f"{path}: expected a non-empty list under 'runs'")
+    runs, seen = [], set()
+    for n, entry in enumerate(entries, start=1):
+        if not isinstance(entry, dict) or "template" not in entry or "output" not in entry:
+            raise PlanError(f"{path}: run {n} needs 'template' and 'output'")
+        unknown = set(entry) - {"template", "output", "parameters"}
+        if unknown:
+            raise PlanError(f"{path}: run {n} has unknown keys {sorted(unknown)}")
+        template = (ROOT / entry["template"]).resolve()
+        if not template.is_file():
+            raise PlanError(f"{path}: run {n}: template {entry['template']} does not exist")
+        output = str(entry["output"])
+        if output in seen or "/" in output:
+            raise PlanError(f"{path}: run {n}: output name {output!r} is repeated or not a plain name")
+        seen.add(output)
+        params = entry.get("parameters") or {}
+        if not isinstance(params, dict):
+            raise PlanError(f"{path}: run {n}: 'parameters' must be a mapping")
+        runs.append(Run(template, output, params))
+    return runs
+
+
+def check_parameter_names(run: Run) -> None:
+    """Reject parameters that the template's ``parameters`` cell does not declare."""
+    import papermill
+
+    declared = papermill.inspect_notebook(str(run.template))
+    unknown = sorted(set(run.parameters) - set(declared))
+    if unknown:
+        raise PlanError(
+            f"{run.output}: unknown parameter(s) {', '.join(map(repr, unknown))}; "
+            f"{run.template.name} accepts: {', '.join(sorted(declared))}")
+
+
+def _environment_digest() -> str:
+    h = hashlib.sha256()
+    h.update(sys.version.encode())
+    env = ROOT / "environment.txt"
+    if env.exists():
+        h.update(env.read_bytes())
+    return h.hexdigest()
+
+
+def cache_key(run: Run) -> str:
+    """Hash of everything a run's result depends on: template, parameters, ppps sources, environment."""
+    h = hashlib.sha256()
+    h.update(run.template.read_bytes())
+    h.update(json.dumps(run.parameters, sort_keys=True, default=str).encode())
+    h.update(run.output.encode())
+    for src in sorted((ROOT / "ppps").glob("*.py")):
+        if src.name in ("book.py", "bench.py"):
+            continue
+        h.update(src.name.encode())
+        h.update(src.read_bytes())
+    h.update(_environment_digest().encode())
+    return h.hexdigest()
+
+
+def _is_fresh(run: Run) -> bool:
+    key_file = CACHE / f"{run.output}.key"
+    return run.executed.exists() and key_file.exists() and key_file.read_text() == cache_key(run)
+
+
+def _prepared_template(run: Run, workdir: Path) -> Path:
+    """The template with ``@run@`` replaced by the output name (labels stay unique per page)."""
+    nb = json.loads(run.template.read_text(encoding="utf-8"))
+    for cell in nb["cells"]:
+        src = "".join(cell["source"]) if isinstance(cell["source"], list) else cell["source"]
+        cell["source"] = src.replace(RUN_TOKEN, run.output)
+    out = workdir / f"{run.output}.template.ipynb"
+    out.write_text(json.dumps(nb), encoding="utf-8")
+    return out
+
+
+def _finish_notebook(path: Path) -> None:
+    """Hide the parameter cells from readers and drop volatile metadata (timings)."""
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    for cell in nb["cells"]:
+        meta = cell.setdefault("metadata", {})
+        tags = meta.setdefault("tags", [])
+        if ("parameters" in tags or "injected-parameters" in tags) and "remove-cell" not in tags:
+            tags.append("remove-cell")
+        meta.pop("papermill", None)
+        meta.pop("execution", None)
+    nb.get("metadata", {}).pop("papermill", None)
+    path.write_text(json.dumps(nb, indent=1, sort_keys=True, ensure_ascii=False) + "\n", encoding="utf-8")
+
+
+@dataclass
+class Outcome:
+    run: Run
+    ok: bool
+    seconds: float
+    message: str = ""
+    skipped: bool = False
+
+
+def execute_run(run: Run) -> Outcome:
+    """Execute one run with papermill (in this process); keep a failed notebook in ``_build/failed``."""
+    import papermill
+
+    start = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="ppps-run-") as tmp:
+        tmp = Path(tmp)
+        template = _prepared_template(run, tmp)
+        out_nb = tmp / f"{run.output}.ipynb"
+        records = tmp / f"{run.output}.records.json"
+        os.environ["PPPS_RECORD_FILE"] = str(records)
+        os.environ["PYTHONPATH"] = os.pathsep.join([str(ROOT)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])
+        os.environ.setdefault("PYTHONHASHSEED", "0")
+        os.environ["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"
+        try:
+            papermill.execute_notebook(
+                str(template), str(out_nb), parameters=run.parameters, kernel_name="python3",
+                cwd=str(BOOK), execution_timeout=EXECUTION_TIMEOUT, progress_bar=False,
+                log_output=False, report_mode=False)
+        except papermill.PapermillExecutionError as exc:
+            FAILED.mkdir(parents=True, exist_ok=True)
+            kept = FAILED / f"{run.output}.ipynb"
+            shutil.copyfile(out_nb, kept)
+            evalue = str(exc.evalue).strip().splitlines()
+            first = evalue[0] if evalue else ""
+            return Outcome(run, False, time.perf_counter() - start,
+                           f"cell {exc.exec_count if exc.exec_count is not None else exc.cell_index}: "
+                           f"{exc.ename}: {first} (failed notebook kept at {kept.relative_to(ROOT)})")
+        except Exception as exc:  # kernel death, timeout, bad notebook
+            return Outcome(run, False, time.perf_counter() - start, f"{type(exc).__name__}: {exc}")
+        _finish_notebook(out_nb)
+        seconds = time.perf_counter() - start
+        shutil.copyfile(out_nb, run.executed)
+        rec = json.loads(records.read_text()) if records.exists() else []
+        run.records.write_text(json.dumps({
+            "run": run.output, "template": str(run.template.relative_to(ROOT)),
+            "parameters": run.parameters, "seconds": round(seconds, 2), "records": rec,
+        }, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+        CACHE.mkdir(parents=True, exist_ok=True)
+        (CACHE / f"{run.output}.key").write_text(cache_key(run))
+    return Outcome(run, True, seconds)
+
+
+def _execute_in_worker(run: Run) -> Outcome:
+    return execute_run(run)
+
+
+def execute_all(runs: list[Run], force: bool = False, jobs: int = 2) -> list[Outcome]:
+    """Execute the runs whose cache key changed, ``jobs`` at a time; print one line per notebook."""
+    outcomes, todo = [], []
+    for run in runs:
+        if not force and _is_fresh(run):
+            outcomes.append(Outcome(run, True, 0.0, "unchanged, not re-executed", skipped=True))
+            print(f"  {run.output:<40} {'cached':>8}  ok (unchanged)", flush=True)
+        else:
+            todo.append(run)
+    if todo:
+        with cf.ProcessPoolExecutor(max_workers=max(1, min(jobs, len(todo)))) as pool:
+            futures = {pool.submit(_execute_in_worker, r): r for r in todo}
+            for fut in cf.as_completed(futures):
+                o = fut.result()
+                outcomes.append(o)
+                status = "ok" if o.ok else f"FAILED — {o.message}"
+                print(f"  {o.run.output:<40} {o.seconds:7.1f}s  {status}", flush=True)
+    order = {r.output: i for i, r in enumerate(runs)}
+    return sorted(outcomes, key=lambda o: order[o.run.output])
+
+
+def _generate_pages(runs: list[Run], outcomes: list[Outcome]) -> None:
+    """Write the pages generated from the records (ledger, reproducibility), if the generator exists."""
+    try:
+        from . import ledger
+    except ImportError:
+        return
+    ledger.write_pages(runs, outcomes)
+
+
+def build_html() -> tuple[bool, str]:
+    """Strict Sphinx build into the staging folder; on success replace ``_build/html``."""
+    STAGING.mkdir(parents=True, exist_ok=True)
+    cmd = [str(Path(sys.executable).parent / "jupyter-book"), "build", str(BOOK), "--path-output", str(STAGING),
+           "-W", "-n", "--keep-going", "--all"]
+    env = dict(os.environ, PYTHONPATH=str(ROOT), SOURCE_DATE_EPOCH="1528761600")
+    proc = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True)
+    log = proc.stdout + proc.stderr
+    (BUILD / "sphinx.log").write_text(log, encoding="utf-8")
+    staged = STAGING / "_build" / "html"
+    if proc.returncode != 0 or not (staged / "index.html").exists():
+        problems = [ln for ln in log.splitlines() if "WARNING" in ln or "ERROR" in ln or "Error" in ln]
+        return False, "\n".join(problems[:40]) or log[-3000:]
+    tmp = BUILD / ".html-new"
+    if tmp.exists():
+        shutil.rmtree(tmp)
+    shutil.copytree(staged, tmp)
+    _after_html(tmp)
+    old = BUILD / ".html-old"
+    if HTML.exists():
+        HTML.rename(old)
+    tmp.rename(HTML)
+    if old.exists():
+        shutil.rmtree(old)
+    return True, ""
+
+
+def _after_html(html: Path) -> None:
+    """Files written next to the HTML after a good build (``results.json``), if the writer exists."""
+    try:
+        from . import ledger
+    except ImportError:
+        return
+    ledger.write_results(html)
+
+
+def build(force: bool = False, html: bool = True, only: list[str] | None = None,
+          overrides: dict | None = None, jobs: int = 2) -> int:
+    """Run the plan and build the book; return the process exit code."""
+    t0 = time.perf_counter()
+    try:
+        runs = load_plan()
+        if overrides:
+            if not only:
+                raise PlanError("--set needs --only: say which run the parameters are for")
+            for r in runs:
+                if r.output in only:
+                    r.parameters = {**r.parameters, **overrides}
+        for r in runs:
+            check_parameter_names(r)
+    except PlanError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    selected = [r for r in runs if not only or r.output in only]
+    if only and len(selected) != len(only):
+        known = ", ".join(r.output for r in runs)
+        print(f"error: unknown run name in --only; known runs: {known}", file=sys.stderr)
+        return 2
+    print(f"Executing {len(selected)} notebook(s):", flush=True)
+    outcomes = execute_all(selected, force=force, jobs=jobs)
+    failed = [o for o in outcomes if not o.ok]
+    if failed:
+        for o in failed:
+            print(f"error: notebook {o.run.output} failed: {o.message}", file=sys.stderr)
+        state = ("_build/html is left exactly as the last good build" if (HTML / "index.html").exists()
+                 else "there is no _build/html")
+        print(f"error: the book was NOT rebuilt ({len(failed)} notebook(s) failed); {state}.", file=sys.stderr)
+        return 1
+    if not html:
+        return 0
+    missing = [r.output for r in runs if not r.executed.exists()]
+    if missing:
+        print(f"error: executed notebooks missing for {', '.join(missing)}: run without --only first",
+              file=sys.stderr)
+        return 1
+    _generate_pages(runs, outcomes)
+    t1 = time.perf_counter()
+    ok, problems = build_html()
+    if not ok:
+        print("error: the strict book build failed (warnings are errors):", file=sys.stderr)
+        print(problems, file=sys.stderr)
+        state = ("_build/html is left exactly as the last good build" if (HTML / "index.html").exists()
+                 else "there is no _build/html")
+        print(f"error: {state}; full log in _build/sphinx.log", file=sys.stderr)
+        return 1
+    print(f"HTML built in {time.perf_counter() - t1:.1f}s; total {time.perf_counter() - t0:.1f}s: "
+          f"{HTML.relative_to(ROOT)}/index.html", flush=True)
+    return 0
+
+
+def _parse_value(text: str):
+    try:
+        return yaml.safe_load(text)
+    except yaml.YAMLError:
+        return text
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m ppps.book", description=__doc__.split("\n\n")[0])
+    p.add_argument("--force", action="store_true", help="re-execute every notebook, ignoring the cache")
+    p.add_argument("--no-html", action="store_true", help="execute notebooks only")
+    p.add_argument("--only", action="append", metavar="RUN", help="execute only this run (repeatable)")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="override a parameter of the --only run(s), e.g. --set edge=1.5")
+    p.add_argument("--jobs", type=int, default=2, help="notebooks executed at once (default 2)")
+    a = p.parse_args(argv)
+    overrides = {}
+    for item in a.set:
+        if "=" not in item:
+            p.error(f"--set expects NAME=VALUE, got {item!r}")
+        k, v = item.split("=", 1)
+        overrides[k.strip()] = _parse_value(v)
+    return build(force=a.force, html=not a.no_html, only=a.only, overrides=overrides or None, jobs=a.jobs)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
