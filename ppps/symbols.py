@@ -1,4 +1,4 @@
-"""The one namespace of SymPy symbols used throughout the study.
+r"""The one namespace of SymPy symbols used throughout the study.
 
 All modules take their symbols from here, so that an expression built in one
 module can be substituted into or compared with one built in another.
@@ -10,8 +10,8 @@ Examples
 (x, q1, rho2y)
 >>> S.actuated
 (rho1y, rho1z, rho2y, rho2z, rho3y, rho3z)
->>> import sympy; sympy.latex(S.rho2y)
-'\\rho_{2y}'
+>>> import sympy; print(sympy.latex(S.rho2y))
+\rho_{2y}
 """
 from __future__ import annotations
 

@@ -1,0 +1,60 @@
+"""The notebook templates and the run plan."""
+import json
+from pathlib import Path
+
+import papermill
+import pytest
+
+from ppps.book import ROOT, load_plan
+
+TEMPLATES = sorted((ROOT / "notebooks").glob("*.ipynb"))
+SKELETON = ["## Overview", "## What this reproduces from the paper", "## Computation", "## Checks", "## Summary"]
+
+
+def test_there_are_templates():
+    assert TEMPLATES
+
+
+@pytest.mark.parametrize("path", TEMPLATES, ids=lambda p: p.name)
+def test_template_has_parameters_cell_and_no_outputs(path):
+    nb = json.loads(path.read_text())
+    code = [c for c in nb["cells"] if c["cell_type"] == "code"]
+    assert any("parameters" in c.get("metadata", {}).get("tags", []) for c in code)
+    assert all(not c.get("outputs") and c.get("execution_count") is None for c in code)
+    assert nb["metadata"]["kernelspec"]["name"] == "python3"
+
+
+@pytest.mark.parametrize("path", TEMPLATES, ids=lambda p: p.name)
+def test_template_follows_the_chapter_skeleton(path):
+    nb = json.loads(path.read_text())
+    text = "\n".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "markdown")
+    positions = [text.find("\n" + h + "\n") if ("\n" + h + "\n") in text else text.find(h) for h in SKELETON]
+    assert all(p >= 0 for p in positions), dict(zip(SKELETON, positions))
+    assert positions == sorted(positions)
+
+
+@pytest.mark.parametrize("path", TEMPLATES, ids=lambda p: p.name)
+def test_template_validates_its_parameters_through_ppps(path):
+    nb = json.loads(path.read_text())
+    code = "\n".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code")
+    assert "ppps.params.validate(" in code
+    declared = papermill.inspect_notebook(str(path))
+    for name in declared:
+        assert f"{name}={name}" in code.replace(" ", ""), f"{name} is not passed to ppps.params.validate"
+
+
+def test_every_template_runs_with_its_defaults_in_the_plan():
+    """The book build executes every template at least once with its default parameters."""
+    runs = load_plan()
+    for path in TEMPLATES:
+        defaults = {k: eval(v["default"]) for k, v in papermill.inspect_notebook(str(path)).items()}
+        mine = [r for r in runs if r.template == path.resolve()]
+        assert mine, f"{path.name} is in no run of book/runs.yml"
+        assert any({**defaults, **r.parameters} == defaults for r in mine), \
+            f"no run of {path.name} uses its default parameters"
+
+
+def test_every_run_is_in_the_table_of_contents():
+    toc = (ROOT / "book" / "_toc.yml").read_text()
+    for r in load_plan():
+        assert f"file: {r.output}" in toc
