@@ -42,7 +42,11 @@ latex:
 sphinx:
   extra_extensions:
     - sphinx-mathjax-offline
+    - ppps.sphinx_offline   # drops sphinx-thebe's CDN script (live code is off; the book reads offline)
+  recursive_update: true    # merge html_context below into Jupyter Book's settings, not replace them
   config:
+    html_context:
+      default_mode: light   # without it the theme logs "Got invalid theme mode" on a first visit
     numfig: true
     numfig_format:
       figure: "Figure %s"

@@ -1,19 +1,8 @@
 """The strict book build, end to end, through the build driver."""
 import json
-import subprocess
-import sys
-
-import pytest
 
 from ppps.book import HTML, ROOT, load_plan
 from ppps.paper import items_for
-
-
-@pytest.fixture(scope="session")
-def built_book():
-    proc = subprocess.run([sys.executable, "-m", "ppps.book"], cwd=ROOT, capture_output=True, text=True)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    return proc
 
 
 def test_book_builds_strictly(built_book):

@@ -1,0 +1,91 @@
+"""Shared fixtures: one book build per test session, and throw-away copies of the repository.
+
+Tests that read the built book use :func:`built_book`, which runs ``python -m ppps.book`` once.
+Tests that break something (a reference, a parameter, a notebook) work in a copy made by
+:func:`repo_copy`: the copy holds the sources, the executed notebooks and the run cache, so the
+driver run there only re-executes what the test changes.
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from ppps.book import HTML, ROOT
+
+#: Never copied: the virtualenv, version control, caches of tools, and generated output that a
+#: copy either rebuilds or must not see (failed notebooks, screenshots, Sphinx staging).
+_SKIP_TOP = {".venv", ".git", ".pytest_cache", ".hypothesis"}
+_SKIP_BUILD = {"html", ".staging", ".html-new", ".html-old", "failed", "screenshots"}
+
+
+@pytest.fixture(scope="session")
+def built_book():
+    """The book built once for the whole session by the driver; returns the finished process."""
+    proc = subprocess.run([sys.executable, "-m", "ppps.book"], cwd=ROOT, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    return proc
+
+
+def _ignore(directory, names):
+    d = Path(directory)
+    if d == ROOT:
+        return [n for n in names if n in _SKIP_TOP]
+    if d == ROOT / "_build":
+        return [n for n in names if n in _SKIP_BUILD]
+    return [n for n in names if n in ("__pycache__", ".ipynb_checkpoints")]
+
+
+def copy_repository(dest: Path, with_html: bool = False) -> Path:
+    """Copy the worktree to ``dest``: sources, executed notebooks, records and run cache.
+
+    ``with_html`` also copies ``_build/html`` (the last good build), for tests that check it is
+    left untouched.
+    """
+    shutil.copytree(ROOT, dest, ignore=_ignore, symlinks=True)
+    if with_html:
+        shutil.copytree(HTML, dest / "_build" / "html")
+    return dest
+
+
+def run_driver(root: Path, *args: str, timeout: float = 600) -> subprocess.CompletedProcess:
+    """``python -m ppps.book ARGS`` run in the copy ``root`` (its own ``ppps`` on ``PYTHONPATH``)."""
+    env = dict(os.environ, PYTHONPATH=str(root))
+    env.pop("PPPS_RECORD_FILE", None)
+    return subprocess.run([sys.executable, "-m", "ppps.book", *args], cwd=root, env=env,
+                          capture_output=True, text=True, timeout=timeout)
+
+
+def tree_digest(path: Path) -> str:
+    """One hash over the relative names and bytes of every file under ``path``."""
+    h = hashlib.sha256()
+    for f in sorted(p for p in path.rglob("*") if p.is_file()):
+        h.update(str(f.relative_to(path)).encode() + b"\0")
+        h.update(hashlib.sha256(f.read_bytes()).digest())
+    return h.hexdigest()
+
+
+@pytest.fixture
+def repo_copy(built_book, tmp_path):
+    """A factory: ``repo_copy(with_html=False)`` returns the root of a fresh copy of the repository."""
+    made = []
+
+    def make(with_html: bool = False) -> Path:
+        dest = copy_repository(tmp_path / f"repo{len(made)}", with_html=with_html)
+        made.append(dest)
+        return dest
+
+    return make
+
+
+@pytest.fixture(scope="session")
+def tools():
+    """The helpers above, for test modules (``tools.run_driver``, ``tools.tree_digest``)."""
+    import types
+
+    return types.SimpleNamespace(run_driver=run_driver, tree_digest=tree_digest, copy_repository=copy_repository)

@@ -1,0 +1,203 @@
+"""Every page of the built book as a reader's browser shows it, with the outside world cut off.
+
+The HTML in ``_build/html`` is served on 127.0.0.1 and opened in headless Chromium (Debian's
+package, driven by Playwright).  Any request to another host is aborted and counted as a failure,
+so these tests also prove that the book works offline.  A full-page screenshot of each page is
+saved under ``_build/screenshots/`` for a human to look at.
+"""
+from __future__ import annotations
+
+import functools
+import http.server
+import re
+import threading
+from pathlib import Path
+from urllib.parse import urlparse
+
+import pytest
+
+from ppps.book import BUILD, HTML
+
+CHROMIUM = Path("/usr/bin/chromium")
+SCREENSHOTS = BUILD / "screenshots"
+ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+        "--disable-component-update", "--disable-sync"]
+#: Raw TeX that MathJax should have replaced: delimiters, environments, and $...$ holding TeX syntax.
+RAW_MATH = re.compile(r"\\\(|\\\)|\\\[|\\\]|\$\$|\\begin\{|\$[^$\n]{0,80}?[\\^_{][^$\n]{0,80}?\$")
+
+pytestmark = pytest.mark.skipif(not CHROMIUM.exists(), reason="Chromium is not installed at /usr/bin/chromium "
+                                                                "(apt-get install chromium; .ci/run does it)")
+
+
+def _pages():
+    return sorted(p.name for p in HTML.glob("*.html")) if HTML.exists() else []
+
+
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+@pytest.fixture(scope="module")
+def server(built_book):
+    handler = functools.partial(_QuietHandler, directory=str(HTML))
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
+    thread.start()
+    yield f"http://127.0.0.1:{httpd.server_address[1]}"
+    httpd.shutdown()
+    httpd.server_close()
+
+
+@pytest.fixture(scope="module")
+def browser():
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as pw:
+        b = pw.chromium.launch(executable_path=str(CHROMIUM), headless=True, args=ARGS)
+        yield b
+        b.close()
+
+
+class PageVisit:
+    """One page opened with every outside request blocked, and what went wrong while loading it."""
+
+    def __init__(self, browser, url):
+        self.context = browser.new_context(viewport={"width": 1280, "height": 900})
+        self.page = self.context.new_page()
+        self.problems: list[str] = []
+        self.context.route("**/*", self._route)
+        self.page.on("console", lambda m: m.type == "error" and self.problems.append(f"console error: {m.text}"))
+        self.page.on("pageerror", lambda e: self.problems.append(f"page error: {e}"))
+        self.page.on("requestfailed", lambda r: self.problems.append(f"request failed: {r.url} ({r.failure})"))
+        self.page.on("response", lambda r: r.status >= 400 and self.problems.append(f"HTTP {r.status}: {r.url}"))
+        self.page.goto(url, wait_until="load")
+        self.page.wait_for_load_state("networkidle")
+
+    def _route(self, route):
+        host = urlparse(route.request.url).hostname
+        if route.request.url.startswith("data:") or host == "127.0.0.1":
+            route.continue_()
+        else:
+            self.problems.append(f"outside request blocked: {route.request.url}")
+            route.abort()
+
+    def close(self):
+        self.context.close()
+
+
+def _wait_for_mathjax(page):
+    page.wait_for_function("() => !window.MathJax || (MathJax.startup && MathJax.startup.promise)", timeout=20000)
+    page.evaluate("() => window.MathJax ? MathJax.startup.promise : null")
+
+
+_VISIBLE_TEXT = """() => {
+  const skip = el => el.closest('pre, code, script, style, mjx-container, .highlight, noscript');
+  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+  const parts = [];
+  for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+    const el = n.parentElement;
+    if (!el || skip(el) || !el.checkVisibility()) continue;
+    parts.push(n.textContent);
+  }
+  return parts.join(' ');
+}"""
+
+_MATH_SOURCES = "() => document.querySelectorAll('.math, .MathJax_Preview, span.math, div.math').length"
+
+
+@pytest.fixture(scope="module")
+def visits(browser, server):
+    """Open every page once; keep the results for the checks below."""
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    results = {}
+    for name in _pages():
+        v = PageVisit(browser, f"{server}/{name}")
+        page = v.page
+        _wait_for_mathjax(page)
+        # load lazy images: scroll through the whole page
+        page.evaluate("async () => { for (let y = 0; y < document.body.scrollHeight; y += 600) "
+                      "{ window.scrollTo(0, y); await new Promise(r => setTimeout(r, 30)); } window.scrollTo(0, 0); }")
+        page.wait_for_function("() => [...document.images].every(i => i.complete)", timeout=20000)
+        info = {
+            "problems": list(v.problems),
+            "images": page.evaluate("() => [...document.images].map(i => [i.getAttribute('src').slice(0, 80), "
+                                    "i.complete, i.naturalWidth])"),
+            "math_sources": page.evaluate(_MATH_SOURCES),
+            "typeset": page.locator("mjx-container").count(),
+            "mathjax_errors": page.locator("mjx-merror, [data-mjx-error]").count(),
+            "text": page.evaluate(_VISIBLE_TEXT),
+            "animations": _play_animations(page),
+        }
+        page.screenshot(path=str(SCREENSHOTS / f"{Path(name).stem}.png"), full_page=True)
+        info["problems"] = list(v.problems)
+        results[name] = info
+        v.close()
+    return results
+
+
+def _play_animations(page):
+    """For each matplotlib animation (``div.animation``): did pressing Play change its frame?"""
+    out = []
+    for anim in page.locator("div.animation").all():
+        img = anim.locator("img").first
+        before = img.get_attribute("src")
+        anim.locator("button[title='Play']").first.click()
+        try:
+            page.wait_for_function("([el, s]) => el.getAttribute('src') !== s", arg=[img.element_handle(), before],
+                                   timeout=5000)
+            changed = True
+        except Exception:
+            changed = False
+        anim.locator("button[title='Pause']").first.click()
+        out.append(changed)
+    return out
+
+
+def test_there_are_pages(visits):
+    assert "index.html" in visits and len(visits) >= 3
+
+
+def test_pages_load_without_failed_requests_or_console_errors(visits):
+    bad = {n: v["problems"] for n, v in visits.items() if v["problems"]}
+    assert bad == {}
+
+
+def test_every_image_loaded(visits):
+    bad = {n: [i for i in v["images"] if not (i[1] and i[2] > 0)] for n, v in visits.items()}
+    assert {n: b for n, b in bad.items() if b} == {}
+    assert any(v["images"] for v in visits.values())
+
+
+def test_math_is_typeset(visits):
+    bad = {}
+    for n, v in visits.items():
+        raw = [m.group(0) for m in RAW_MATH.finditer(v["text"])]
+        if v["typeset"] < v["math_sources"] or v["mathjax_errors"] or raw:
+            bad[n] = dict(typeset=v["typeset"], sources=v["math_sources"], errors=v["mathjax_errors"], raw=raw[:5])
+    assert bad == {}
+
+
+def test_chapters_have_typeset_math(visits):
+    chapters = [n for n in visits if re.match(r"\d\d-", n)]
+    assert chapters
+    assert {n: visits[n]["typeset"] for n in chapters if visits[n]["typeset"] == 0} == {}
+
+
+def test_animations_run(visits):
+    """Pages need not have an animation; every animation a page has must play."""
+    bad = {n: v["animations"] for n, v in visits.items() if not all(v["animations"])}
+    assert bad == {}
+
+
+def test_direct_kinematics_page_has_a_running_animation(visits):
+    page = "02-direct-kinematics.html"
+    if page not in visits:
+        pytest.skip("chapter 02-direct-kinematics is not in the book yet")
+    assert visits[page]["animations"] and all(visits[page]["animations"])
+
+
+def test_screenshots_saved(visits):
+    for n in visits:
+        assert (SCREENSHOTS / f"{Path(n).stem}.png").stat().st_size > 10_000
+
