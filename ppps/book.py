@@ -25,6 +25,7 @@ import concurrent.futures as cf
 import hashlib
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -152,8 +153,31 @@ def _prepared_template(run: Run, workdir: Path) -> Path:
     return out
 
 
+#: matplotlib's ``to_jshtml`` names each animation's elements by a random ``uuid4().hex``.
+_ANIMATION_ID = re.compile(r"_anim_img([0-9a-f]{32})")
+
+
+def _stable_animation_ids(cells: list) -> None:
+    """Replace the random ids of ``to_jshtml`` animations by their order in the notebook.
+
+    Without this two executions of the same notebook differ in every animation's HTML.
+    """
+    ids: dict = {}
+    for cell in cells:
+        for out in cell.get("outputs", []):
+            html = out.get("data", {}).get("text/html")
+            if html is None:
+                continue
+            text = "".join(html) if isinstance(html, list) else html
+            for found in _ANIMATION_ID.findall(text):
+                ids.setdefault(found, f"{len(ids) + 1:032x}")
+            for old, new in ids.items():
+                text = text.replace(old, new)
+            out["data"]["text/html"] = text.splitlines(keepends=True) if isinstance(html, list) else text
+
+
 def _finish_notebook(path: Path) -> None:
-    """Hide the parameter cells from readers and drop volatile metadata (timings)."""
+    """Hide the parameter cells from readers and drop volatile metadata (timings, random ids)."""
     nb = json.loads(path.read_text(encoding="utf-8"))
     for cell in nb["cells"]:
         meta = cell.setdefault("metadata", {})
@@ -162,8 +186,18 @@ def _finish_notebook(path: Path) -> None:
             tags.append("remove-cell")
         meta.pop("papermill", None)
         meta.pop("execution", None)
+    _stable_animation_ids(nb["cells"])
     nb.get("metadata", {}).pop("papermill", None)
     path.write_text(json.dumps(nb, indent=1, sort_keys=True, ensure_ascii=False) + "\n", encoding="utf-8")
+
+
+def _keep_failed_notebook(executed: Path, kept: Path, message: str) -> None:
+    """Copy a failed run's notebook to ``kept`` with the one-line error as its first cell."""
+    nb = json.loads(executed.read_text(encoding="utf-8"))
+    nb["cells"].insert(0, {"cell_type": "markdown", "id": "ppps-run-failed",
+                           "metadata": {"tags": ["ppps-run-failed"]},
+                           "source": f"**This run failed and is not part of the book.** {message}"})
+    kept.write_text(json.dumps(nb, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
 
 
 @dataclass
@@ -197,12 +231,12 @@ def execute_run(run: Run) -> Outcome:
         except papermill.PapermillExecutionError as exc:
             FAILED.mkdir(parents=True, exist_ok=True)
             kept = FAILED / f"{run.output}.ipynb"
-            shutil.copyfile(out_nb, kept)
             evalue = str(exc.evalue).strip().splitlines()
             first = evalue[0] if evalue else ""
+            where = f"cell {exc.exec_count if exc.exec_count is not None else exc.cell_index}"
+            _keep_failed_notebook(out_nb, kept, f"{where}: {exc.ename}: {first}")
             return Outcome(run, False, time.perf_counter() - start,
-                           f"cell {exc.exec_count if exc.exec_count is not None else exc.cell_index}: "
-                           f"{exc.ename}: {first} (failed notebook kept at {kept.relative_to(ROOT)})")
+                           f"{where}: {exc.ename}: {first} (failed notebook kept at {kept.relative_to(ROOT)})")
         except Exception as exc:  # kernel death, timeout, bad notebook
             return Outcome(run, False, time.perf_counter() - start, f"{type(exc).__name__}: {exc}")
         _finish_notebook(out_nb)

@@ -20,6 +20,7 @@ from __future__ import annotations
 import numbers
 
 from .design import Design
+from .kinematics import validate_pose
 
 __all__ = ["ParameterError", "RunParameters", "validate", "SPECIFICATIONS"]
 
@@ -50,6 +51,17 @@ def _real(positive=False):
     return check
 
 
+def _pose(v):
+    """A pose ``[x, y, z, q1, q2, q3, q4]`` with a unit quaternion (checked by ``validate_pose``)."""
+    if isinstance(v, (str, bytes)) or not isinstance(v, (list, tuple)) or len(v) != 7:
+        raise ValueError("must be a list of seven numbers")
+    try:
+        checked = validate_pose(dict(zip(("x", "y", "z", "q1", "q2", "q3", "q4"), v)))
+    except TypeError as exc:
+        raise ValueError(str(exc)) from None
+    return list(checked.values())
+
+
 def _text(v):
     if not isinstance(v, str) or not v.strip():
         raise ValueError("must be a non-empty string")
@@ -64,6 +76,8 @@ SPECIFICATIONS = {
     "design_name": (_text, "a short name for the design"),
     "seed": (_integer(0, 2**32 - 1), "an integer from 0 to 2**32 - 1"),
     "n_random": (_integer(1, 10_000), "an integer from 1 to 10000 (random test points)"),
+    "check_pose": (_pose, "a pose [x, y, z, q1, q2, q3, q4] of finite numbers whose quaternion "
+                          "(q1 the scalar part) has unit norm"),
 }
 
 
