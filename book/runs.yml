@@ -9,3 +9,4 @@ runs:
       design_name: paper
       seed: 2018
       n_random: 25
+      check_pose: [0.2, -0.1, 0.3, 0.8, 0.0, 0.6, 0.0]
