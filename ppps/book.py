@@ -177,9 +177,11 @@ def _stable_animation_ids(cells: list) -> None:
 
 
 def _finish_notebook(path: Path) -> None:
-    """Hide the parameter cells from readers and drop volatile metadata (timings, random ids)."""
+    """Hide the parameter cells from readers; drop volatile metadata (timings) and random ids."""
     nb = json.loads(path.read_text(encoding="utf-8"))
-    for cell in nb["cells"]:
+    for n, cell in enumerate(nb["cells"]):
+        if "id" in cell:  # nbformat gives cells of an id-less template random ids
+            cell["id"] = f"cell-{n}"
         meta = cell.setdefault("metadata", {})
         tags = meta.setdefault("tags", [])
         if ("parameters" in tags or "injected-parameters" in tags) and "remove-cell" not in tags:

@@ -1,0 +1,101 @@
+"""Two clean builds of the same sources give the same executed notebooks and the same figure files.
+
+In a copy of the repository, everything generated is deleted and the book is built with
+``--force`` twice.  The executed notebooks must agree once volatile metadata (timings) is
+dropped, the verdict records must agree except for their run times, and every image under
+``_build/html/_images`` must be byte-identical.
+"""
+from __future__ import annotations
+
+import difflib
+import hashlib
+import json
+import shutil
+
+import pytest
+
+from ppps.book import load_plan
+
+#: Metadata that records when or how long, not what: dropped before comparing.
+VOLATILE_CELL_METADATA = ("execution", "papermill", "ExecuteTime")
+VOLATILE_NOTEBOOK_METADATA = ("papermill", "widgets")
+
+
+def normalised_notebook(text: str) -> str:
+    nb = json.loads(text)
+    for key in VOLATILE_NOTEBOOK_METADATA:
+        nb.get("metadata", {}).pop(key, None)
+    for cell in nb["cells"]:
+        for key in VOLATILE_CELL_METADATA:
+            cell.get("metadata", {}).pop(key, None)
+    return json.dumps(nb, indent=1, sort_keys=True, ensure_ascii=False)
+
+
+def normalised_records(text: str) -> str:
+    data = json.loads(text)
+    data.pop("seconds", None)
+    return json.dumps(data, indent=1, sort_keys=True)
+
+
+def _clean(root):
+    shutil.rmtree(root / "_build", ignore_errors=True)
+    for pattern in ("*.ipynb", "*.records.json"):
+        for f in (root / "book").glob(pattern):
+            f.unlink()
+
+
+def _snapshot(root):
+    notebooks, records = {}, {}
+    for run in load_plan():
+        notebooks[run.output] = normalised_notebook((root / "book" / f"{run.output}.ipynb").read_text(encoding="utf-8"))
+        records[run.output] = normalised_records(
+            (root / "book" / f"{run.output}.records.json").read_text(encoding="utf-8"))
+    images = {p.name: hashlib.sha256(p.read_bytes()).hexdigest()
+              for p in sorted((root / "_build" / "html" / "_images").iterdir())}
+    return notebooks, records, images
+
+
+@pytest.fixture(scope="module")
+def two_builds(built_book, tmp_path_factory, tools):
+    root = tools.copy_repository(tmp_path_factory.mktemp("determinism") / "repo")
+    snapshots = []
+    for _ in range(2):
+        _clean(root)
+        proc = tools.run_driver(root, "--force")
+        assert proc.returncode == 0, proc.stdout + proc.stderr
+        snapshots.append(_snapshot(root))
+    return snapshots
+
+
+def _diff(a: str, b: str) -> str:
+    return "".join(list(difflib.unified_diff(a.splitlines(True), b.splitlines(True), n=1))[:40])
+
+
+def test_executed_notebooks_are_identical(two_builds):
+    (first, _, _), (second, _, _) = two_builds
+    assert first.keys() == second.keys() and first
+    for run in first:
+        assert first[run] == second[run], f"{run} differs between two clean builds:\n" + _diff(first[run], second[run])
+
+
+def test_records_are_identical_except_run_time(two_builds):
+    (_, first, _), (_, second, _) = two_builds
+    assert first == second
+
+
+def test_figure_files_are_byte_identical(two_builds):
+    (_, _, first), (_, _, second) = two_builds
+    assert first, "the book has no figure files"
+    assert first == second
+
+
+def test_normalisation_keeps_the_content():
+    """Dropping volatile metadata must not hide a changed output."""
+    a = {"metadata": {"papermill": {"duration": 1}}, "cells": [
+        {"cell_type": "code", "metadata": {"execution": {"t": 1}}, "outputs": [{"text": "1"}], "source": ""}]}
+    b = json.loads(json.dumps(a))
+    b["metadata"]["papermill"]["duration"] = 2
+    b["cells"][0]["metadata"]["execution"]["t"] = 2
+    assert normalised_notebook(json.dumps(a)) == normalised_notebook(json.dumps(b))
+    b["cells"][0]["outputs"][0]["text"] = "2"
+    assert normalised_notebook(json.dumps(a)) != normalised_notebook(json.dumps(b))
