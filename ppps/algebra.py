@@ -13,6 +13,26 @@ from . import symbols as S
 __all__ = ["unit_norm", "reduce_unit_norm", "is_zero", "proportionality", "rotation_defect"]
 
 
+def _expression(value, argument: str = "expr") -> sp.Expr:
+    """``value`` as a finite SymPy expression, or a ``TypeError``/``ValueError`` naming ``argument``.
+
+    Strings are refused (they would be parsed and evaluated); build expressions from
+    :mod:`ppps.symbols` instead.
+    """
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"{argument} must be a SymPy expression or a number, not a string ({value!r}); "
+                        "build it from ppps.symbols")
+    try:
+        expr = sp.sympify(value, strict=True)
+    except (sp.SympifyError, TypeError, ValueError):
+        raise TypeError(f"{argument} must be a SymPy expression or a number, got {type(value).__name__}") from None
+    if not isinstance(expr, sp.Expr):
+        raise TypeError(f"{argument} must be a scalar SymPy expression or number, got {type(value).__name__}")
+    if expr.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
+        raise ValueError(f"{argument} must be finite, got {value!r}")
+    return expr
+
+
 def unit_norm() -> sp.Expr:
     """The unit-quaternion relation q1^2 + q2^2 + q3^2 + q4^2 - 1 (equal to zero).
 
@@ -36,7 +56,7 @@ def reduce_unit_norm(expr) -> sp.Expr:
     >>> reduce_unit_norm(S.q1**2 + S.q2**2 + S.q3**2 + S.q4**2)
     1
     """
-    expr = sp.expand(expr)
+    expr = sp.expand(_expression(expr))
     if expr == 0:
         return sp.Integer(0)
     gens = list(S.quaternion) + sorted(expr.free_symbols - set(S.quaternion), key=str)
@@ -46,6 +66,7 @@ def reduce_unit_norm(expr) -> sp.Expr:
 
 def is_zero(expr, modulo_unit_norm: bool = False) -> bool:
     """True when ``expr`` expands to zero (or reduces to zero modulo |q|^2 = 1)."""
+    expr = _expression(expr)
     return (reduce_unit_norm(expr) if modulo_unit_norm else sp.expand(expr)) == 0
 
 
@@ -63,7 +84,7 @@ def proportionality(a, b, modulo_unit_norm: bool = False):
     True
     """
     reduce = reduce_unit_norm if modulo_unit_norm else sp.expand
-    a, b = reduce(a), reduce(b)
+    a, b = reduce(_expression(a, "a")), reduce(_expression(b, "b"))
     if b == 0:
         return None if a != 0 else sp.Integer(1)
     gens = sorted((a.free_symbols | b.free_symbols), key=str)
@@ -85,6 +106,13 @@ def rotation_defect(R) -> sp.Matrix:
     Used to show that the paper's R is a rotation only on the unit sphere of
     quaternions.
     """
+    if not isinstance(R, sp.MatrixBase):
+        try:
+            R = sp.Matrix(R)
+        except (TypeError, ValueError, sp.SympifyError):
+            raise TypeError(f"R must be a 3 x 3 matrix, got {type(R).__name__}") from None
+    if R.shape != (3, 3):
+        raise ValueError(f"R must be a 3 x 3 matrix, got shape {R.shape}")
     return (R.T * R - sp.eye(3)).applyfunc(sp.expand)
 
 
@@ -118,7 +146,13 @@ def compare_printed(printed, derived, modulo_unit_norm: bool = True) -> Comparis
     Comparison('exact', needs_unit_norm=True)
     """
     if isinstance(printed, sp.MatrixBase) or isinstance(derived, sp.MatrixBase):
-        a, b = sp.Matrix(printed), sp.Matrix(derived)
+        try:
+            a, b = sp.Matrix(printed), sp.Matrix(derived)
+        except (TypeError, ValueError, sp.SympifyError):
+            raise TypeError("compare_printed needs two matrices (or two expressions), got "
+                            f"{type(printed).__name__} and {type(derived).__name__}") from None
+        for e in list(a) + list(b):
+            _expression(e, "a matrix entry")
         if a.shape != b.shape:
             return Comparison("differs")
         if all(sp.expand(e) == 0 for e in a - b):
@@ -126,6 +160,7 @@ def compare_printed(printed, derived, modulo_unit_norm: bool = True) -> Comparis
         if modulo_unit_norm and all(reduce_unit_norm(e) == 0 for e in a - b):
             return Comparison("exact", 1, True)
         return Comparison("differs")
+    printed, derived = _expression(printed, "printed"), _expression(derived, "derived")
     if sp.expand(printed - derived) == 0:
         return Comparison("exact", 1)
     k = proportionality(printed, derived)

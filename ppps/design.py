@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-__all__ = ["Design", "paper_design"]
+__all__ = ["Design", "paper_design", "require_design"]
 
 
 def _exact(value, name: str):
@@ -91,6 +91,8 @@ class Design:
         radius = _exact(self.base_radius, "base_radius")
         if not radius > 0:
             raise ValueError(f"base_radius must be positive, got {self.base_radius!r}")
+        if not isinstance(self.name, str):
+            raise ValueError(f"name must be a string, got {self.name!r} ({type(self.name).__name__})")
         object.__setattr__(self, "leg_angles_deg", exact_angles)
         object.__setattr__(self, "edge", edge)
         object.__setattr__(self, "base_radius", radius)
@@ -119,3 +121,23 @@ def paper_design() -> Design:
     True
     """
     return Design(leg_angles_deg=(0, 120, -120), edge=1, base_radius=2, name="paper")
+
+
+def require_design(design, argument: str = "design") -> Design:
+    """Return ``design`` if it is a :class:`Design`; raise a ``TypeError`` naming ``argument`` otherwise.
+
+    Every public function of :mod:`ppps` taking a design checks it here, so a wrong
+    argument fails with this message rather than deep inside SymPy.
+
+    Examples
+    --------
+    >>> require_design(paper_design()).edge
+    1
+    >>> require_design((0, 120, -120))
+    Traceback (most recent call last):
+    ...
+    TypeError: design must be a ppps.Design (e.g. ppps.paper_design()), got tuple
+    """
+    if not isinstance(design, Design):
+        raise TypeError(f"{argument} must be a ppps.Design (e.g. ppps.paper_design()), got {type(design).__name__}")
+    return design

@@ -6,11 +6,17 @@ placed in the world by C_i = R V_i + P (paper, Eq. (11)).
 """
 from __future__ import annotations
 
+import math
+import numbers
+
 import numpy as np
 import sympy as sp
 
 from . import symbols as S
-from .design import Design
+from .design import Design, require_design
+
+#: Largest accepted entry of |R^T R - I| for a numeric rotation matrix.
+ROTATION_TOLERANCE = 1e-6
 
 __all__ = [
     "rotation_matrix", "leg_frame", "base_points", "platform_points",
@@ -42,8 +48,12 @@ def rotation_matrix(q):
     >>> rotation_matrix(S.quaternion)[0, 1]
     -2*q1*q4 + 2*q2*q3
     """
+    if isinstance(q, (str, bytes)) or not hasattr(q, "__len__"):
+        raise TypeError(f"a quaternion is a sequence of four components (q1, q2, q3, q4), got {type(q).__name__}")
     if len(q) != 4:
         raise ValueError(f"a quaternion has four components (q1, q2, q3, q4), got {len(q)}")
+    if not any(isinstance(c, sp.Basic) for c in q):
+        q = _numeric_components(q)
     q1, q2, q3, q4 = q
     rows = [
         [2*q1**2 + 2*q2**2 - 1, -2*q1*q4 + 2*q2*q3, 2*q1*q3 + 2*q2*q4],
@@ -53,12 +63,39 @@ def rotation_matrix(q):
     if any(isinstance(c, sp.Basic) for c in q):
         return sp.Matrix(rows)
     arrays = [[np.asarray(e, dtype=float) for e in row] for row in rows]
-    shape = np.broadcast_shapes(*(a.shape for row in arrays for a in row))
+    shape = np.broadcast_shapes(*(c.shape for c in q))
     out = np.empty(shape + (3, 3))
     for i in range(3):
         for j in range(3):
             out[..., i, j] = arrays[i][j]
     return out
+
+
+def _numeric_components(q) -> list:
+    """The four components as float arrays of one broadcast shape, or a clear error."""
+    out = []
+    for name, c in zip(("q1", "q2", "q3", "q4"), q):
+        if isinstance(c, (str, bytes)) or c is None:
+            raise TypeError(f"quaternion component {name} must be a number or a SymPy expression, got {c!r}")
+        try:
+            a = np.asarray(c, dtype=float)
+        except (TypeError, ValueError):
+            raise TypeError(f"quaternion component {name} must be a real number or array, got {c!r}") from None
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"quaternion component {name} must be finite, got {c!r}")
+        out.append(a)
+    try:
+        np.broadcast_shapes(*(a.shape for a in out))
+    except ValueError:
+        raise ValueError("quaternion components must have one shape (or broadcast to one), got shapes "
+                         + ", ".join(str(a.shape) for a in out)) from None
+    return out
+
+
+def _leg_number(leg) -> int:
+    if isinstance(leg, bool) or not isinstance(leg, numbers.Integral) or leg not in (1, 2, 3):
+        raise ValueError(f"leg must be 1, 2 or 3, got {leg!r}")
+    return int(leg)
 
 
 def leg_frame(design: Design, leg: int) -> sp.Matrix:
@@ -76,8 +113,8 @@ def leg_frame(design: Design, leg: int) -> sp.Matrix:
     [sqrt(3)/2,       -1/2, 0],
     [        0,          0, 1]])
     """
-    if leg not in (1, 2, 3):
-        raise ValueError(f"leg must be 1, 2 or 3, got {leg!r}")
+    require_design(design)
+    leg = _leg_number(leg)
     t = design.leg_angles[leg - 1]
     return sp.Matrix([[sp.cos(t), -sp.sin(t), 0], [sp.sin(t), sp.cos(t), 0], [0, 0, 1]])
 
@@ -91,6 +128,7 @@ def base_points(design: Design) -> list:
     >>> base_points(paper_design())[1].T
     Matrix([[-1, sqrt(3), 0]])
     """
+    require_design(design)
     return [leg_frame(design, i) * sp.Matrix([design.base_radius, 0, 0]) for i in (1, 2, 3)]
 
 
@@ -106,7 +144,7 @@ def platform_points(design: Design) -> list:
     >>> platform_points(paper_design())[1].T
     Matrix([[-sqrt(3)/2, 1/2, 0]])
     """
-    e = design.edge
+    e = require_design(design).edge
     h = sp.sqrt(3) / 2
     return [sp.Matrix([0, 0, 0]), sp.Matrix([-h * e, e / 2, 0]), sp.Matrix([-h * e, -e / 2, 0])]
 
@@ -119,14 +157,38 @@ def vertices(design: Design, pose=None) -> list:
     pose : dict, optional
         Values for some of ``x, y, z, q1..q4`` (keys are symbols or names);
         omitted ones stay symbolic.
+
+    Raises
+    ------
+    TypeError
+        If ``design`` is not a :class:`~ppps.Design`, ``pose`` not a mapping or a value not a
+        number or SymPy expression.
+    ValueError
+        On a key that is not a pose variable, or a value that is not finite.
     """
     R = rotation_matrix(S.quaternion)
     P = sp.Matrix(S.position)
     points = [R * V + P for V in platform_points(design)]
     if pose:
-        subs = {S.by_name(str(k)): v for k, v in pose.items()}
-        points = [p.subs(subs) for p in points]
+        points = [p.subs(_pose_substitution(pose)) for p in points]
     return points
+
+
+def _pose_substitution(pose) -> dict:
+    """``{symbol: value}`` for a partial pose, checked."""
+    if not hasattr(pose, "items"):
+        raise TypeError(f"pose must be a dict of pose values (keys x, y, z, q1..q4), got {type(pose).__name__}")
+    names = [str(s) for s in S.pose]
+    subs = {}
+    for k, v in pose.items():
+        if str(k) not in names:
+            raise ValueError(f"pose keys are {', '.join(names)}; got {k!r}")
+        if isinstance(v, bool) or not isinstance(v, (numbers.Real, sp.Basic)):
+            raise TypeError(f"pose[{str(k)!r}] must be a real number or SymPy expression, got {v!r}")
+        if isinstance(v, numbers.Real) and not math.isfinite(v) or isinstance(v, sp.Basic) and v.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
+            raise ValueError(f"pose[{str(k)!r}] must be finite, got {v!r}")
+        subs[S.by_name(str(k))] = v
+    return subs
 
 
 def vertices_in_leg_frames(design: Design) -> list:
@@ -135,6 +197,7 @@ def vertices_in_leg_frames(design: Design) -> list:
     Entry i is the column [rho_ix, rho_iy, rho_iz] that leg i must reach:
     ``leg_frame(design, i).T * (R V_i + P)``, expanded.
     """
+    require_design(design)
     return [
         (leg_frame(design, i).T * C).applyfunc(sp.expand)
         for i, C in zip((1, 2, 3), vertices(design))
@@ -151,9 +214,18 @@ def quaternion_from_matrix(R) -> np.ndarray:
     >>> quaternion_from_matrix(rotation_matrix((0.6, 0.0, 0.8, 0.0)))
     array([0.6, 0. , 0.8, 0. ])
     """
-    R = np.asarray(R, dtype=float)
+    try:
+        R = np.asarray(R, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"R must be a numeric 3 x 3 rotation matrix, got {type(R).__name__}") from None
     if R.shape != (3, 3):
         raise ValueError(f"a rotation matrix has shape (3, 3), got {R.shape}")
+    if not np.all(np.isfinite(R)):
+        raise ValueError("a rotation matrix must have finite entries")
+    defect = float(np.abs(R.T @ R - np.eye(3)).max())
+    if defect > ROTATION_TOLERANCE or np.linalg.det(R) < 0:
+        raise ValueError(f"R is not a rotation matrix: max |R^T R - I| = {defect:.3g} "
+                         f"(allowed {ROTATION_TOLERANCE}), det R = {np.linalg.det(R):.6g}")
     # Shepperd's method: take the largest of the four squared components first.
     t = np.array([1 + R[0, 0] + R[1, 1] + R[2, 2], 1 + R[0, 0] - R[1, 1] - R[2, 2],
                   1 - R[0, 0] + R[1, 1] - R[2, 2], 1 - R[0, 0] - R[1, 1] + R[2, 2]])

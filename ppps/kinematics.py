@@ -15,7 +15,7 @@ import numpy as np
 import sympy as sp
 
 from . import symbols as S
-from .design import Design
+from .design import Design, require_design
 from .geometry import vertices_in_leg_frames
 
 __all__ = [
@@ -42,7 +42,7 @@ def constraint_equations(design: Design) -> list:
     >>> constraint_equations(paper_design())[:2]
     [rho1y - y, rho1z - z]
     """
-    return list(_constraint_equations(design))
+    return list(_constraint_equations(require_design(design)))
 
 
 @functools.lru_cache(maxsize=None)
@@ -63,7 +63,7 @@ def passive_joint_expressions(design: Design) -> dict:
     >>> passive_joint_expressions(paper_design())[S.rho1x]
     x
     """
-    return {S.rho[i]["x"]: c[0] for i, c in zip((1, 2, 3), vertices_in_leg_frames(design))}
+    return {S.rho[i]["x"]: c[0] for i, c in zip((1, 2, 3), vertices_in_leg_frames(require_design(design)))}
 
 
 @functools.lru_cache(maxsize=None)
@@ -138,8 +138,7 @@ def inverse_kinematics(design: Design, pose) -> dict:
     >>> [round(ik[k], 12) + 0.0 for k in ("rho1y", "rho2y", "rho3z")]
     [0.0, 0.0, 0.0]
     """
-    if not isinstance(design, Design):
-        raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
+    require_design(design)
     p = validate_pose(pose)
     values = _joint_function(design)(*(p[k] for k in _POSE_KEYS))
     return {str(s): float(v) for s, v in zip(S.joints, values)}
@@ -158,6 +157,7 @@ def home_pose(design: Design) -> dict:
     >>> home_pose(paper_design())["x"]
     sqrt(3)/3
     """
+    require_design(design)
     return {"x": design.edge / sp.sqrt(3), "y": sp.Integer(0), "z": sp.Integer(0),
             "q1": sp.Integer(1), "q2": sp.Integer(0), "q3": sp.Integer(0), "q4": sp.Integer(0)}
 
@@ -179,8 +179,14 @@ def random_poses(rng, n: int, position_scale: float = 1.0) -> list:
     >>> len(p), sorted(p[0])
     (2, ['q1', 'q2', 'q3', 'q4', 'x', 'y', 'z'])
     """
+    if not isinstance(rng, np.random.Generator):
+        raise TypeError(f"rng must be a numpy.random.Generator (numpy.random.default_rng(seed)), "
+                        f"got {type(rng).__name__}")
     if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 0:
         raise ValueError(f"n must be a non-negative integer, got {n!r}")
+    if (isinstance(position_scale, bool) or not isinstance(position_scale, numbers.Real)
+            or not math.isfinite(position_scale) or position_scale < 0):
+        raise ValueError(f"position_scale must be a finite non-negative number, got {position_scale!r}")
     poses = []
     for _ in range(n):
         q = rng.normal(size=4)
@@ -209,8 +215,17 @@ def constraint_residuals(design: Design, pose, joints) -> np.ndarray:
     >>> float(abs(constraint_residuals(d, pose, inverse_kinematics(d, pose))).max()) < 1e-12
     True
     """
+    require_design(design)
     p = validate_pose(pose)
-    j = {str(k): float(v) for k, v in joints.items()}
+    if not hasattr(joints, "items"):
+        raise TypeError(f"joints must be a dict {{'rho1x': ..., ..., 'rho3z': ...}}, got {type(joints).__name__}")
+    j = {}
+    for k, v in joints.items():
+        if isinstance(v, bool) or not isinstance(v, (numbers.Real, np.floating, np.integer)):
+            raise TypeError(f"joints[{str(k)!r}] must be a real number, got {v!r}")
+        if not math.isfinite(float(v)):
+            raise ValueError(f"joints[{str(k)!r}] must be finite, got {v!r}")
+        j[str(k)] = float(v)
     missing = [str(s) for s in S.joints if str(s) not in j]
     if missing:
         raise ValueError(f"joints is missing {', '.join(missing)}")
