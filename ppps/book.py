@@ -288,12 +288,28 @@ def _generate_pages(runs: list[Run], outcomes: list[Outcome]) -> None:
     ledger.write_pages(runs, outcomes)
 
 
+def _source_date_epoch() -> str:
+    """The time of the checked-out commit, for the dates Sphinx prints (footer, copyright year).
+
+    Two builds of one commit then print the same dates, and the dates are true.  Outside a git
+    checkout the paper's date (2018-06-12) is used.
+    """
+    try:
+        proc = subprocess.run(["git", "log", "-1", "--format=%ct"], cwd=ROOT, capture_output=True, text=True,
+                              timeout=30)
+        if proc.returncode == 0 and proc.stdout.strip().isdigit():
+            return proc.stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        pass
+    return "1528761600"
+
+
 def build_html() -> tuple[bool, str]:
     """Strict Sphinx build into the staging folder; on success replace ``_build/html``."""
     STAGING.mkdir(parents=True, exist_ok=True)
     cmd = [str(Path(sys.executable).parent / "jupyter-book"), "build", str(BOOK), "--path-output", str(STAGING),
            "-W", "-n", "--keep-going", "--all"]
-    env = dict(os.environ, PYTHONPATH=str(ROOT), SOURCE_DATE_EPOCH="1528761600")
+    env = dict(os.environ, PYTHONPATH=str(ROOT), SOURCE_DATE_EPOCH=_source_date_epoch())
     proc = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True)
     log = proc.stdout + proc.stderr
     (BUILD / "sphinx.log").write_text(log, encoding="utf-8")

@@ -146,6 +146,10 @@ def robot_figure(design: Design, pose, *, title=None, elev=24, azim=-72):
     ax.set_ylim(-r, r)
     ax.set_zlim(-1.0, 1.0)
     ax.set_box_aspect((1, 1, 0.45))
+    from matplotlib.ticker import MaxNLocator
+    ax.xaxis.set_major_locator(MaxNLocator(5))  # fewer ticks: the default ones run into each other
+    ax.yaxis.set_major_locator(MaxNLocator(5))
+    ax.set_zticks([-1.0, 0.0, 1.0])
     ax.set_xlabel("$x$")
     ax.set_ylabel("$y$")
     ax.set_zlabel("$z$")

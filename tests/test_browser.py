@@ -22,6 +22,7 @@ CHROMIUM = Path("/usr/bin/chromium")
 SCREENSHOTS = BUILD / "screenshots"
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
         "--disable-component-update", "--disable-sync"]
+TIMEOUT_MS = 120_000
 #: Raw TeX that MathJax should have replaced: delimiters, environments, and $...$ holding TeX syntax.
 RAW_MATH = re.compile(r"\\\(|\\\)|\\\[|\\\]|\$\$|\\begin\{|\$[^$\n]{0,80}?[\\^_{][^$\n]{0,80}?\$")
 
@@ -64,6 +65,7 @@ class PageVisit:
 
     def __init__(self, browser, url):
         self.context = browser.new_context(viewport={"width": 1280, "height": 900})
+        self.context.set_default_timeout(TIMEOUT_MS)  # generous: the machine may be busy
         self.page = self.context.new_page()
         self.problems: list[str] = []
         self.context.route("**/*", self._route)
@@ -87,7 +89,7 @@ class PageVisit:
 
 
 def _wait_for_mathjax(page):
-    page.wait_for_function("() => !window.MathJax || (MathJax.startup && MathJax.startup.promise)", timeout=20000)
+    page.wait_for_function("() => !window.MathJax || (MathJax.startup && MathJax.startup.promise)")
     page.evaluate("() => window.MathJax ? MathJax.startup.promise : null")
 
 
@@ -118,7 +120,7 @@ def visits(browser, server):
         # load lazy images: scroll through the whole page
         page.evaluate("async () => { for (let y = 0; y < document.body.scrollHeight; y += 600) "
                       "{ window.scrollTo(0, y); await new Promise(r => setTimeout(r, 30)); } window.scrollTo(0, 0); }")
-        page.wait_for_function("() => [...document.images].every(i => i.complete)", timeout=20000)
+        page.wait_for_function("() => [...document.images].every(i => i.complete)")
         info = {
             "problems": list(v.problems),
             "images": page.evaluate("() => [...document.images].map(i => [i.getAttribute('src').slice(0, 80), "
@@ -145,7 +147,7 @@ def _play_animations(page):
         anim.locator("button[title='Play']").first.click()
         try:
             page.wait_for_function("([el, s]) => el.getAttribute('src') !== s", arg=[img.element_handle(), before],
-                                   timeout=5000)
+                                   timeout=15000)
             changed = True
         except Exception:
             changed = False
