@@ -7,6 +7,7 @@ saved under ``_build/screenshots/`` for a human to look at.
 """
 from __future__ import annotations
 
+import contextlib
 import functools
 import http.server
 import re
@@ -39,15 +40,24 @@ class _QuietHandler(http.server.SimpleHTTPRequestHandler):
         pass
 
 
-@pytest.fixture(scope="module")
-def server(built_book):
-    handler = functools.partial(_QuietHandler, directory=str(HTML))
+@contextlib.contextmanager
+def serve(directory: Path):
+    """Serve ``directory`` over HTTP on 127.0.0.1 (a free port) in a thread; yield the base URL."""
+    handler = functools.partial(_QuietHandler, directory=str(directory))
     httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
     thread = threading.Thread(target=httpd.serve_forever, daemon=True)
     thread.start()
-    yield f"http://127.0.0.1:{httpd.server_address[1]}"
-    httpd.shutdown()
-    httpd.server_close()
+    try:
+        yield f"http://127.0.0.1:{httpd.server_address[1]}"
+    finally:
+        httpd.shutdown()
+        httpd.server_close()
+
+
+@pytest.fixture(scope="module")
+def server(built_book):
+    with serve(HTML) as url:
+        yield url
 
 
 @pytest.fixture(scope="module")
@@ -138,7 +148,7 @@ def visits(browser, server):
     return results
 
 
-def _play_animations(page):
+def _play_animations(page, timeout_ms=15000):
     """For each matplotlib animation (``div.animation``): did pressing Play change its frame?"""
     out = []
     for anim in page.locator("div.animation").all():
@@ -147,7 +157,7 @@ def _play_animations(page):
         anim.locator("button[title='Play']").first.click()
         try:
             page.wait_for_function("([el, s]) => el.getAttribute('src') !== s", arg=[img.element_handle(), before],
-                                   timeout=15000)
+                                   timeout=timeout_ms)
             changed = True
         except Exception:
             changed = False
@@ -203,3 +213,28 @@ def test_screenshots_saved(visits):
     for n in visits:
         assert (SCREENSHOTS / f"{Path(n).stem}.png").stat().st_size > 10_000
 
+
+
+def test_the_animation_check_tells_a_playing_animation_from_a_still(browser, tmp_path):
+    """The check above on a page made here: a matplotlib ``to_jshtml`` animation plays; a frozen copy does not."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation
+
+    fig, ax = plt.subplots(figsize=(2, 2), dpi=40)
+    (line,) = ax.plot([0, 1], [0, 0])
+    anim = FuncAnimation(fig, lambda i: line.set_ydata([0, i]) or (line,), frames=4, interval=50)
+    html = anim.to_jshtml()
+    plt.close(fig)
+    (tmp_path / "playing.html").write_text(f"<html><body>{html}</body></html>")
+    frozen = re.sub(r"(anim\w+\.play_animation\(\))", "void 0", html)  # Play does nothing
+    (tmp_path / "frozen.html").write_text(f"<html><body>{frozen}</body></html>")
+    with serve(tmp_path) as url:
+        results = {}
+        for name in ("playing.html", "frozen.html"):
+            v = PageVisit(browser, f"{url}/{name}")
+            results[name] = _play_animations(v.page, timeout_ms=3000)
+            v.close()
+    assert results == {"playing.html": [True], "frozen.html": [False]}
