@@ -115,6 +115,19 @@ _VISIBLE_TEXT = """() => {
   return parts.join(' ');
 }"""
 
+#: Displayed math, outputs and figures wider than the text column (cut off or hidden behind a scroll bar).
+_OVERFLOWING = """() => {
+  const column = document.querySelector('#main-content article, main article, article.bd-article');
+  if (!column) return [];
+  const right = column.getBoundingClientRect().right + 2;
+  const items = document.querySelectorAll('mjx-container[display="true"], .cell_output img, figure img, '
+                                          + '.cell_output .output, div.math');
+  return [...items].filter(el => el.checkVisibility() && (el.scrollWidth > el.clientWidth + 2
+                                 || el.getBoundingClientRect().right > right))
+                   .map(el => el.tagName.toLowerCase() + ': ' + (el.textContent || el.getAttribute('src') || '')
+                              .trim().slice(0, 60));
+}"""
+
 _MATH_SOURCES = "() => document.querySelectorAll('.math, .MathJax_Preview, span.math, div.math').length"
 
 
@@ -139,6 +152,7 @@ def visits(browser, server):
             "typeset": page.locator("mjx-container").count(),
             "mathjax_errors": page.locator("mjx-merror, [data-mjx-error]").count(),
             "text": page.evaluate(_VISIBLE_TEXT),
+            "overflowing": page.evaluate(_OVERFLOWING),
             "animations": _play_animations(page),
         }
         page.screenshot(path=str(SCREENSHOTS / f"{Path(name).stem}.png"), full_page=True)
@@ -194,6 +208,12 @@ def test_chapters_have_typeset_math(visits):
     chapters = [n for n in visits if re.match(r"\d\d-", n)]
     assert chapters
     assert {n: visits[n]["typeset"] for n in chapters if visits[n]["typeset"] == 0} == {}
+
+
+def test_nothing_is_wider_than_the_text_column(visits):
+    """No displayed formula, output or figure is cut off or needs a horizontal scroll bar."""
+    bad = {n: v["overflowing"] for n, v in visits.items() if v["overflowing"]}
+    assert bad == {}
 
 
 def test_animations_run(visits):
