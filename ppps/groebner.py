@@ -1,0 +1,738 @@
+"""Groebner elimination: where the self-motions live (paper, end of section 3).
+
+The paper adds the self-motion conditions to the constraint equations and
+eliminates, with a Groebner basis, everything but the quaternion components
+q2, q3, q4; it prints six polynomials (Eq. (23)) and describes their zeros,
+together with the singularity surfaces (Eq. (22)), as a unit circle
+(Figure 4).  This module recomputes that elimination and provides what is
+needed to compare, decompose and interpret its result:
+
+* :func:`groebner_timed`, :func:`eliminate` -- timed reduced Groebner bases
+  with three interchangeable engines (SymPy; python-flint's naive Buchberger
+  on integer polynomials; Singular, when installed);
+* :func:`membership_certificate`, :func:`compare_ideals`,
+  :func:`basis_properties` -- ideal equality, membership with the cofactors
+  that prove it, and whether a set of polynomials is a (reduced) basis;
+* :func:`components` -- the zero set split into irreducible pieces by a
+  factorizing Groebner computation, with the dimension of each piece;
+* :func:`self_motion_orientations` -- the paper's Eq. (23), recomputed.
+
+The elimination order
+---------------------
+Lexicographic, with the generators in the order of :data:`ELIMINATION_ORDER`::
+
+    rho1y > rho1z > rho2y > rho2z > rho3y > rho3z > x > y > z > q1 > q2 > q3 > q4
+
+Every variable to be eliminated is greater than q2, q3, q4, so the elements
+of the lex basis free of the first ten variables form the reduced lex basis
+(q2 > q3 > q4) of the elimination ideal.
+
+Integer engines and sqrt(3)
+---------------------------
+python-flint's ``fmpz_mpoly`` and Singular's ``ring r = 0`` work over the
+rationals.  The paper's equations contain sqrt(3); it is brought in as an
+extra, smallest variable :data:`SQRT3` (named ``s``) with the relation
+``s**2 - 3``.
+"""
+from __future__ import annotations
+
+import itertools
+import re
+import shutil
+import subprocess
+import tempfile
+import time
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from . import symbols as S
+from .algebra import unit_norm
+from .design import Design
+from .kinematics import constraint_equations
+
+__all__ = [
+    "ELIMINATED", "KEPT", "ELIMINATION_ORDER", "SQRT3", "ENGINES", "TimedBasis",
+    "groebner_timed", "eliminate", "available_engines", "lift_sqrt3",
+    "Certificate", "membership_certificate", "lift_certificate", "IdealComparison", "compare_ideals",
+    "basis_properties", "dimension", "Component", "components", "vanishes_on",
+    "self_motion_system", "self_motion_elimination", "self_motion_orientations",
+]
+
+#: Variables eliminated (paper, section 3): the six actuated joints, the position and q1.
+ELIMINATED = tuple(S.actuated) + (S.x, S.y, S.z, S.q1)
+#: Variables kept: the vector part of the quaternion.
+KEPT = (S.q2, S.q3, S.q4)
+#: The lex order of the elimination, greatest first.
+ELIMINATION_ORDER = ELIMINATED + KEPT
+#: Stand-in for sqrt(3) in the integer engines (with the relation s**2 - 3).
+SQRT3 = sp.Symbol("s")
+#: The Groebner engines this module knows.
+ENGINES = ("sympy", "flint", "singular")
+
+_ORDERS = {"lex": ("lex", "lp"), "grevlex": ("degrevlex", "dp")}
+
+
+# ---------------------------------------------------------------------------
+# Timed reduced bases
+# ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class TimedBasis:
+    """A reduced Groebner basis and how long it took.
+
+    Attributes
+    ----------
+    exprs : tuple of sympy.Expr
+        The reduced basis, each element monic for the order (SymPy's convention).
+    gens : tuple of sympy.Symbol
+        The generators, greatest first.
+    order : str
+        ``"lex"`` or ``"grevlex"``.
+    seconds : float
+        Wall-clock time of the engine call (for an elimination, of the whole
+        basis from which the elimination ideal is read).
+    engine : str
+        ``"sympy"``, ``"flint"`` or ``"singular"``.
+    label : str
+        What was computed, for display.
+    """
+
+    exprs: tuple
+    gens: tuple
+    order: str
+    seconds: float
+    engine: str
+    label: str = ""
+    full_size: int | None = field(default=None, compare=False)
+
+    @property
+    def is_one(self) -> bool:
+        """True when the ideal is the whole ring (no common zero, even complex)."""
+        return len(self.exprs) == 1 and sp.expand(self.exprs[0] - 1) == 0
+
+    def basis(self) -> sp.GroebnerBasis:
+        """The basis as a SymPy ``GroebnerBasis`` (cheap: it is already reduced)."""
+        return sp.groebner(list(self.exprs), *self.gens, order=self.order)
+
+    def key(self) -> frozenset:
+        """The basis as a set of expanded expressions, for comparisons."""
+        return frozenset(sp.expand(e) for e in self.exprs)
+
+    def _repr_markdown_(self):
+        what = f"{self.label}: " if self.label else ""
+        order = " > ".join(map(str, self.gens))
+        extra = f" (read off a basis of {self.full_size} polynomials)" if self.full_size else ""
+        return (f"{what}{len(self.exprs)} polynomials, order {self.order} with {order}; "
+                f"computed by **{self.engine}** in **{self.seconds:.3f} s**{extra}.")
+
+    def __repr__(self):
+        return self._repr_markdown_()
+
+
+def _check_polys(polys, gens):
+    if isinstance(polys, (sp.Basic, str)) or not hasattr(polys, "__iter__"):
+        raise TypeError(f"polys must be a list of SymPy expressions, got {type(polys).__name__}")
+    polys = [sp.sympify(p) for p in polys]
+    if not polys:
+        raise ValueError("polys must hold at least one polynomial")
+    gens = tuple(gens)
+    if not gens or not all(isinstance(g, sp.Symbol) for g in gens):
+        raise TypeError("gens must be a non-empty sequence of SymPy symbols")
+    if len(set(gens)) != len(gens):
+        raise ValueError(f"gens must be distinct, got {gens}")
+    for p in polys:
+        extra = p.free_symbols - set(gens)
+        if extra:
+            raise ValueError(f"{p} involves {sorted(map(str, extra))}, which are not among the generators")
+        if not p.is_polynomial(*gens):
+            raise ValueError(f"{p} is not a polynomial in {gens}")
+    return polys, gens
+
+
+def available_engines() -> tuple:
+    """The engines usable here: SymPy always, flint if importable, Singular if on PATH.
+
+    Examples
+    --------
+    >>> "sympy" in available_engines()
+    True
+    """
+    out = ["sympy"]
+    try:
+        import flint  # noqa: F401
+        out.append("flint")
+    except ImportError:  # pragma: no cover - depends on the environment
+        pass
+    if shutil.which("Singular"):
+        out.append("singular")
+    return tuple(out)
+
+
+def lift_sqrt3(polys) -> list:
+    """Replace sqrt(3) by :data:`SQRT3` and clear denominators (integer coefficients).
+
+    Raises
+    ------
+    ValueError
+        If a coefficient is irrational other than through sqrt(3).
+
+    Examples
+    --------
+    >>> lift_sqrt3([S.x * sp.sqrt(3) / 2 - 1])
+    [s*x - 2]
+    """
+    out = []
+    for p in polys:
+        e = sp.expand(sp.sympify(p).subs(sp.sqrt(3), SQRT3))
+        num, _ = sp.fraction(sp.together(e))
+        num = sp.expand(num)
+        for c in sp.Poly(num, *sorted(num.free_symbols, key=str) or [SQRT3]).coeffs():
+            if not c.is_Rational:
+                raise ValueError(f"coefficient {c} of {p} is neither rational nor rational in sqrt(3)")
+        out.append(num)
+    return out
+
+
+def _monic(exprs, gens, order):
+    out = []
+    for e in exprs:
+        p = sp.Poly(e, *gens)
+        if p.is_zero:
+            continue
+        out.append(sp.expand(p.as_expr() / p.LC(order=order)))
+    return tuple(out)
+
+
+def _sympy_basis(polys, gens, order):
+    G = sp.groebner(polys, *gens, order=order)
+    return tuple(G.exprs)
+
+
+def _flint_basis(polys, gens, order):
+    import flint
+    ctx = flint.fmpz_mpoly_ctx.get(tuple(str(g) for g in gens), _ORDERS[order][0])
+    vec = []
+    for p in polys:
+        terms = sp.Poly(p, *gens).terms()
+        vec.append(ctx.from_dict({m: int(c) for m, c in terms}))
+    G = flint.fmpz_mpoly_vec(vec, ctx).buchberger_naive().autoreduction(groebner=True)
+    out = []
+    for g in G:
+        out.append(sum((sp.Integer(int(c)) * sp.Mul(*[v**k for v, k in zip(gens, m)])
+                        for m, c in g.to_dict().items()), sp.Integer(0)))
+    return tuple(out)
+
+
+def _singular_basis(polys, gens, order):
+    exe = shutil.which("Singular")
+    if not exe:
+        raise RuntimeError("Singular is not installed (no 'Singular' on PATH)")
+    names = ",".join(map(str, gens))
+    body = ",\n".join(str(sp.expand(p)).replace("**", "^") for p in polys)
+    script = (f"ring r = 0, ({names}), {_ORDERS[order][1]};\noption(redSB);\n"
+              f"ideal I = {body};\nideal G = std(I);\n"
+              "int i; for (i = 1; i <= size(G); i++) { print(G[i]); }\nquit;\n")
+    with tempfile.NamedTemporaryFile("w", suffix=".sing", delete=False) as fh:
+        fh.write(script)
+    run = subprocess.run([exe, "-q", "--no-tty", fh.name], capture_output=True, text=True, timeout=60)
+    if run.returncode != 0:
+        raise RuntimeError(f"Singular failed: {run.stderr.strip() or run.stdout.strip()}")
+    table = {str(g): g for g in gens}
+    out = []
+    for line in run.stdout.splitlines():
+        line = line.strip()
+        if line:
+            out.append(sp.expand(sp.parse_expr(line.replace("^", "**"), local_dict=table)))
+    return tuple(out)
+
+
+_ENGINE_FUNCTIONS = {"sympy": _sympy_basis, "flint": _flint_basis, "singular": _singular_basis}
+
+
+def groebner_timed(polys, gens, order: str = "lex", engine: str = "sympy", label: str = "") -> TimedBasis:
+    """The reduced Groebner basis of ``polys`` for ``order``, timed.
+
+    Parameters
+    ----------
+    polys : list of sympy.Expr
+        Generators of the ideal.
+    gens : sequence of sympy.Symbol
+        The variables, greatest first.
+    order : {"lex", "grevlex"}
+    engine : {"sympy", "flint", "singular"}
+        ``"flint"`` and ``"singular"`` take rational coefficients; sqrt(3)
+        is then replaced by :data:`SQRT3`, which is appended as the smallest
+        generator together with the relation ``s**2 - 3`` (see
+        :func:`lift_sqrt3`).  Their bases are made monic like SymPy's.
+    label : str
+        A description used when the result is displayed.
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> groebner_timed([a**2 - b, a*b - a], [a, b]).exprs
+    (a**2 - b, a*b - a, b**2 - b)
+    >>> groebner_timed([a**2 - b, a*b - a], [a, b], engine="flint").exprs
+    (a**2 - b, a*b - a, b**2 - b)
+    """
+    polys, gens = _check_polys(polys, gens)
+    if order not in _ORDERS:
+        raise ValueError(f"order must be one of {sorted(_ORDERS)}, got {order!r}")
+    if engine not in ENGINES:
+        raise ValueError(f"engine must be one of {ENGINES}, got {engine!r}")
+    if engine != "sympy":
+        if engine not in available_engines():
+            raise RuntimeError(f"engine {engine!r} is not available here")
+        needs_s = any(p.has(sp.sqrt(3)) for p in polys)
+        polys = lift_sqrt3(polys)
+        if needs_s:
+            if SQRT3 in gens:
+                raise ValueError(f"{SQRT3} is reserved for sqrt(3) in the {engine} engine")
+            gens = gens + (SQRT3,)
+            polys = polys + [SQRT3**2 - 3]
+    start = time.perf_counter()
+    exprs = _ENGINE_FUNCTIONS[engine](polys, gens, order)
+    seconds = time.perf_counter() - start
+    exprs = _sort(_monic(exprs, gens, order), gens, order)
+    return TimedBasis(exprs, gens, order, seconds, engine, label)
+
+
+def _sort(exprs, gens, order):
+    """Sort a basis by decreasing leading monomial (SymPy's output order)."""
+    key = sp.polys.orderings.monomial_key(order)
+    return tuple(sorted(exprs, key=lambda e: key(sp.Poly(e, *gens).monoms(order=order)[0]), reverse=True))
+
+
+def eliminate(polys, eliminated, kept, engine: str = "sympy", label: str = "") -> TimedBasis:
+    """The reduced lex basis of the elimination ideal ``<polys>`` intersected with Q[kept].
+
+    The lex basis is computed with every variable of ``eliminated`` greater than
+    every variable of ``kept``; its elements free of ``eliminated`` are the
+    reduced lex basis of the elimination ideal (elimination theorem).  The time
+    shown is that of the whole computation.
+
+    Examples
+    --------
+    >>> t, u, v = sp.symbols("t u v")
+    >>> eliminate([u - t**2, v - t**3], [t], [u, v]).exprs
+    (u**3 - v**2,)
+    """
+    eliminated, kept = tuple(eliminated), tuple(kept)
+    if set(eliminated) & set(kept):
+        raise ValueError("a variable cannot be both eliminated and kept")
+    full = groebner_timed(polys, eliminated + kept, "lex", engine)
+    drop = set(eliminated)
+    exprs = tuple(e for e in full.exprs if not (e.free_symbols & drop))
+    gens = tuple(g for g in full.gens if g not in drop)
+    return TimedBasis(exprs, gens, "lex", full.seconds, engine, label, full_size=len(full.exprs))
+
+
+# ---------------------------------------------------------------------------
+# Membership, ideal comparison, basis properties
+# ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Certificate:
+    """f = sum(cofactors[i] * generators[i]) + remainder, checked by expansion.
+
+    ``holds`` is True when the remainder is zero and the identity expands to
+    zero: then f lies in the ideal of the generators, with the cofactors as proof.
+    """
+
+    f: sp.Expr
+    generators: tuple
+    cofactors: tuple
+    remainder: sp.Expr
+
+    @property
+    def holds(self) -> bool:
+        identity = self.f - sum(c * g for c, g in zip(self.cofactors, self.generators)) - self.remainder
+        return self.remainder == 0 and sp.expand(identity) == 0
+
+    def latex(self, names=None) -> str:
+        """The identity in LaTeX; ``names`` optionally labels the generators."""
+        terms = []
+        for i, (c, g) in enumerate(zip(self.cofactors, self.generators)):
+            if c == 0:
+                continue
+            gl = names[i] if names else f"\\left({sp.latex(sp.factor(g))}\\right)"
+            terms.append(f"\\left({sp.latex(c)}\\right) {gl}")
+        rhs = " + ".join(terms) or "0"
+        if self.remainder != 0:
+            rhs += f" + {sp.latex(self.remainder)}"
+        return f"{sp.latex(sp.factor(self.f))} = {rhs}"
+
+
+def membership_certificate(f, generators, gens, order: str = "lex") -> Certificate:
+    """Divide ``f`` by ``generators`` (as given) and return the certificate.
+
+    A zero remainder proves membership with explicit cofactors.  When the
+    generators are a Groebner basis for ``order`` a nonzero remainder also
+    proves non-membership; otherwise it proves nothing (use
+    :func:`compare_ideals`, which divides by a Groebner basis).
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> c = membership_certificate(a**2*b - b**2, [a**2 - b], [a, b])
+    >>> c.cofactors, c.remainder, c.holds
+    ((b,), 0, True)
+    """
+    generators = [sp.sympify(g) for g in generators]
+    (f,), gens = _check_polys([f], gens)
+    _check_polys(generators, gens)
+    q, r = sp.reduced(sp.expand(f), generators, *gens, order=order)
+    return Certificate(sp.expand(f), tuple(generators), tuple(sp.expand(c) for c in q), sp.expand(r))
+
+
+def lift_certificate(f, generators, gens, max_degree: int = 6):
+    """Cofactors c_i with f = sum(c_i * generators[i]), found by linear algebra.
+
+    Division by generators that are not a Groebner basis may leave a remainder
+    even when f is in their ideal.  This searches cofactors of total degree
+    d = 0, 1, ..., ``max_degree`` by solving the linear system on their
+    coefficients (exact rational arithmetic), and returns the first
+    certificate found, or ``None``.
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> membership_certificate(b, [a*b - b, a], [a, b]).holds
+    False
+    >>> c = lift_certificate(b, [a*b - b, a], [a, b])
+    >>> c.cofactors, c.holds
+    ((-1, b), True)
+    """
+    from sympy.polys.matrices import DomainMatrix
+    generators = [sp.expand(sp.sympify(g)) for g in generators]
+    (f,), gens = _check_polys([f], gens)
+    _check_polys(generators, gens)
+    f = sp.expand(f)
+    gpolys = [sp.Poly(g, *gens) for g in generators]
+    fpoly = sp.Poly(f, *gens)
+    domain = sp.polys.domains.QQ
+    for g in gpolys + [fpoly]:
+        domain = domain.unify(g.get_domain())
+    for d in range(max_degree + 1):
+        shifts = [m for k in range(d + 1) for m in _exponents(len(gens), k)]
+        columns = [(i, s) for i in range(len(gpolys)) for s in shifts]
+        rows = {}
+        entries = []
+        for j, (i, s) in enumerate(columns):
+            for m, c in gpolys[i].terms():
+                key = tuple(a + b for a, b in zip(m, s))
+                entries.append((rows.setdefault(key, len(rows)), j, c))
+        rhs = [(rows.setdefault(m, len(rows)), c) for m, c in fpoly.terms()]
+        n_rows, n_cols = len(rows), len(columns)
+        table = [[domain.zero] * (n_cols + 1) for _ in range(n_rows)]
+        for r, j, c in entries:
+            table[r][j] += domain.convert(c)
+        for r, c in rhs:
+            table[r][n_cols] = domain.convert(c)
+        rref, pivots = DomainMatrix(table, (n_rows, n_cols + 1), domain).rref()
+        if n_cols in pivots:
+            continue  # inconsistent at this degree
+        values = [domain.zero] * n_cols
+        dense = rref.to_Matrix()
+        for r, p in enumerate(pivots):
+            values[p] = dense[r, n_cols]
+        cofactors = [sp.Integer(0)] * len(gpolys)
+        for (i, s), v in zip(columns, values):
+            if v != 0:
+                cofactors[i] += domain.to_sympy(v) * sp.Mul(*[x**k for x, k in zip(gens, s)])
+        cert = Certificate(f, tuple(generators), tuple(sp.expand(c) for c in cofactors), sp.Integer(0))
+        if cert.holds:
+            return cert
+    return None
+
+
+def _exponents(n, k):
+    """All exponent tuples of length n and total degree k."""
+    if n == 0:
+        return [()] if k == 0 else []
+    if n == 1:
+        return [(k,)]
+    return [(a,) + rest for a in range(k, -1, -1) for rest in _exponents(n - 1, k - a)]
+
+
+@dataclass(frozen=True)
+class IdealComparison:
+    """Two generating sets compared: reduced bases and membership both ways."""
+
+    first: TimedBasis
+    second: TimedBasis
+    first_in_second: tuple   # Certificates of each generator of the first set
+    second_in_first: tuple
+
+    @property
+    def same_reduced_basis(self) -> bool:
+        return self.first.key() == self.second.key()
+
+    @property
+    def same_ideal(self) -> bool:
+        return all(c.holds for c in self.first_in_second + self.second_in_first)
+
+
+def compare_ideals(first, second, gens, order: str = "lex", engine: str = "sympy") -> IdealComparison:
+    """Decide whether two sets of polynomials generate the same ideal.
+
+    Both reduced bases are computed (timed); each generator of one set is
+    divided by the reduced basis of the other, which decides membership and,
+    when it holds, gives the cofactors.
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> cmp = compare_ideals([a*b, a**2 - b], [a**2 - b, a*b, b**2], [a, b])
+    >>> cmp.same_ideal, cmp.same_reduced_basis
+    (True, True)
+    """
+    first, gens = _check_polys(first, gens)
+    second, _ = _check_polys(second, gens)
+    A = groebner_timed(first, gens, order, engine, "first set")
+    B = groebner_timed(second, gens, order, engine, "second set")
+    in_b = tuple(membership_certificate(f, B.exprs, gens, order) for f in first)
+    in_a = tuple(membership_certificate(g, A.exprs, gens, order) for g in second)
+    return IdealComparison(A, B, in_b, in_a)
+
+
+def _leading(e, gens, order):
+    return sp.Poly(e, *gens).monoms(order=order)[0]
+
+
+def _divides(m, n):
+    return all(a <= b for a, b in zip(m, n))
+
+
+def basis_properties(polys, gens, order: str = "lex") -> dict:
+    """Whether ``polys`` is a Groebner basis, a minimal one, a reduced one; which elements are redundant.
+
+    Returns
+    -------
+    dict
+        ``is_groebner`` (the leading terms of ``polys`` generate the leading-term
+        ideal of the ideal they generate), ``is_minimal`` (no leading monomial
+        divides another), ``is_reduced`` (minimal, monic, and no term of an
+        element divisible by another's leading monomial), ``leading_monomials``
+        (as expressions) and ``redundant``: ``{index: Certificate}`` for every
+        element that lies in the ideal of the others, the certificate dividing
+        it by the others as given (or, if that leaves a remainder, by their
+        reduced basis).
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> p = basis_properties([a - b, b**2, a*b], [a, b])
+    >>> p["is_groebner"], p["is_reduced"], sorted(p["redundant"])
+    (True, False, [1, 2])
+    """
+    polys, gens = _check_polys(polys, gens)
+    polys = [sp.expand(p) for p in polys]
+    reduced = sp.groebner(polys, *gens, order=order)
+    lms = [_leading(p, gens, order) for p in polys]
+    is_groebner = all(any(_divides(m, _leading(g, gens, order)) for m in lms) for g in reduced.exprs)
+    is_minimal = all(not _divides(lms[j], lms[i]) for i in range(len(polys)) for j in range(len(polys)) if i != j)
+    monic = all(sp.Poly(p, *gens).LC(order=order) == 1 for p in polys)
+    tail_ok = all(not _divides(lms[j], m) for i, p in enumerate(polys) for m in sp.Poly(p, *gens).monoms()
+                  for j in range(len(polys)) if j != i)
+    redundant = {}
+    for i, p in enumerate(polys):
+        others = polys[:i] + polys[i + 1:]
+        if not others:
+            continue
+        c = membership_certificate(p, others, gens, order)
+        if not c.holds and vanishes_on(p, sp.groebner(others, *gens, order=order).exprs, gens, order):
+            c = lift_certificate(p, others, gens)
+        if c is not None and c.holds:
+            redundant[i] = c
+    mono = lambda m: sp.Mul(*[g**k for g, k in zip(gens, m)])  # noqa: E731
+    return {"is_groebner": is_groebner, "is_minimal": is_minimal,
+            "is_reduced": is_groebner and is_minimal and monic and tail_ok,
+            "leading_monomials": [mono(m) for m in lms], "redundant": redundant}
+
+
+# ---------------------------------------------------------------------------
+# Components of a zero set
+# ---------------------------------------------------------------------------
+def dimension(basis, gens, order: str = "lex") -> int:
+    """Krull dimension of the ideal of a Groebner basis (-1 for the unit ideal).
+
+    It is the largest number of generators no leading monomial is made of only.
+
+    Examples
+    --------
+    >>> a, b, c = sp.symbols("a b c")
+    >>> dimension([c, a**2 + b**2 - 1], [a, b, c])
+    1
+    """
+    exprs = list(basis)
+    gens = tuple(gens)
+    if len(exprs) == 1 and sp.expand(exprs[0] - 1) == 0:
+        return -1
+    lms = [_leading(e, gens, order) for e in exprs]
+    for size in range(len(gens), -1, -1):
+        for subset in itertools.combinations(range(len(gens)), size):
+            if all(any(m[k] > 0 for k in range(len(gens)) if k not in subset) for m in lms):
+                return size
+    return 0  # pragma: no cover
+
+
+@dataclass(frozen=True)
+class Component:
+    """One irreducible piece of a zero set.
+
+    Attributes
+    ----------
+    exprs : tuple
+        Reduced lex basis of the piece's ideal.
+    gens : tuple
+    dimension : int
+        1 for a curve, 0 for points.
+    points : tuple
+        For a zero-dimensional piece, its points as tuples (in ``gens`` order).
+    """
+
+    exprs: tuple
+    gens: tuple
+    dimension: int
+    points: tuple = ()
+
+    @property
+    def kind(self) -> str:
+        return {0: "point" if len(self.points) == 1 else "points", 1: "curve", 2: "surface"}.get(
+            self.dimension, f"{self.dimension}-dimensional")
+
+    def latex(self) -> str:
+        return r",\ ".join(f"{sp.latex(sp.factor(e))} = 0" for e in self.exprs)
+
+
+def vanishes_on(f, component_exprs, gens, order: str = "lex") -> bool:
+    """True when ``f`` reduces to zero modulo the basis ``component_exprs``.
+
+    For the prime ideal of an irreducible component, this is exactly "f
+    vanishes on the whole component".
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> vanishes_on(a**3 - a*b**2, [a**2 - b**2], [a, b])
+    True
+    """
+    _, r = sp.reduced(sp.expand(f), list(component_exprs), *gens, order=order)
+    return sp.expand(r) == 0
+
+
+def _split(exprs, gens, order):
+    """Factorizing Groebner step: split on the first reducible element, recursively."""
+    G = sp.groebner(list(exprs), *gens, order=order)
+    if G.exprs == [1] or list(G.exprs) == [sp.Integer(1)]:
+        return []
+    for g in G.exprs:
+        factors = [f for f, _ in sp.factor_list(g, *gens)[1]]
+        if len(factors) > 1 or sp.factor_list(g, *gens)[1][0][1] > 1:
+            out = []
+            for f in factors:
+                out.extend(_split(list(G.exprs) + [f], gens, order))
+            return out
+    return [tuple(G.exprs)]
+
+
+def components(basis, gens, order: str = "lex") -> list:
+    """Split the zero set of ``basis`` into irreducible pieces (factorizing Groebner bases).
+
+    Each element of a basis that factors gives branches (one per distinct
+    factor); the branches' bases are recomputed and split again.  Pieces
+    contained in a larger piece are dropped.  Zero-dimensional pieces get
+    their points solved exactly.  Pieces are listed by decreasing dimension.
+
+    Notes
+    -----
+    Irreducibility is over the rationals (what SymPy's factorization gives):
+    a piece such as ``q2**2 + q3**2 + 1`` with no real point would still be
+    listed; its ``points`` or the notebook's real check tell.
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> [c.exprs for c in components([a*b, a*(a - 1)], [a, b])]
+    [(a,), (a - 1, b)]
+    """
+    gens = tuple(gens)
+    pieces = list(dict.fromkeys(_split(basis, gens, order)))
+    keep = []
+    for i, p in enumerate(pieces):
+        inside = any(j != i and all(vanishes_on(e, p, gens, order) for e in q) and set(q) != set(p)
+                     for j, q in enumerate(pieces))
+        if not inside:
+            keep.append(p)
+    out = []
+    for p in keep:
+        dim = dimension(p, gens, order)
+        pts = ()
+        if dim == 0:
+            sols = sp.solve(list(p), list(gens), dict=True)
+            pts = tuple(tuple(s.get(g, g) for g in gens) for s in sols)
+        out.append(Component(p, gens, dim, pts))
+    out.sort(key=lambda c: (-c.dimension, [str(e) for e in c.exprs]))
+    return out
+
+
+# ---------------------------------------------------------------------------
+# The self-motion elimination (Eq. (23))
+# ---------------------------------------------------------------------------
+def _conditions(design):
+    from . import paper
+    try:
+        from .selfmotion import self_motion_conditions
+    except ImportError:  # stand-in until the self-motion chapter lands
+        return paper.printed_self_motion_conditions()
+    return list(self_motion_conditions(design))
+
+
+def self_motion_system(design: Design, with_unit_norm: bool = True) -> list:
+    """The polynomials whose common zeros are the poses of the self-motion.
+
+    The six constraint equations (Eqs. (12)-(17)), the self-motion conditions
+    on the actuated joints and, unless ``with_unit_norm`` is False, the
+    unit-norm relation of the quaternion.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> len(self_motion_system(paper_design()))
+    10
+    """
+    if not isinstance(design, Design):
+        raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
+    polys = list(constraint_equations(design)) + _conditions(design)
+    if with_unit_norm:
+        polys.append(unit_norm())
+    return polys
+
+
+def self_motion_elimination(design: Design, with_unit_norm: bool = True, engine: str = "sympy") -> TimedBasis:
+    """Eq. (23) recomputed and timed: the elimination ideal of :func:`self_motion_system` in q2, q3, q4.
+
+    Lex order :data:`ELIMINATION_ORDER`; with an integer engine the result
+    is in Q[q2, q3, q4, s] and holds ``s**2 - 3``.
+    """
+    label = "elimination ideal in (q2, q3, q4)" + ("" if with_unit_norm else ", without the unit norm")
+    return eliminate(self_motion_system(design, with_unit_norm), ELIMINATED, KEPT, engine, label)
+
+
+def self_motion_orientations(design: Design) -> sp.GroebnerBasis:
+    """The reduced lex basis (q2 > q3 > q4) of the orientations admitting a self-motion (Eq. (23)).
+
+    Elimination of the actuated joints, the position and q1 from the
+    constraint equations, the self-motion conditions and the unit-norm
+    relation, in the lex order :data:`ELIMINATION_ORDER`.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> G = self_motion_orientations(paper_design())
+    >>> G.gens, len(G.exprs)
+    ((q2, q3, q4), 5)
+    >>> G.exprs[-1]
+    q4**3 - q4
+    """
+    return self_motion_elimination(design).basis()
