@@ -19,3 +19,11 @@ __all__ = [
     "constraint_equations", "passive_joint_expressions", "inverse_kinematics", "home_pose",
     "validate_pose",
 ]
+
+# Direct kinematics and self-motion (paper, section 2.2)
+from . import dkm, selfmotion  # noqa: E402
+from .dkm import direct_kinematics, distance_equations, dkm_polynomial  # noqa: E402
+from .selfmotion import self_motion_conditions  # noqa: E402
+
+__all__ += ["dkm", "selfmotion", "distance_equations", "dkm_polynomial", "direct_kinematics",
+            "self_motion_conditions"]
