@@ -50,6 +50,7 @@ from . import symbols as S
 from .algebra import unit_norm
 from .design import Design
 from .kinematics import constraint_equations
+from .selfmotion import self_motion_conditions
 
 __all__ = [
     "ELIMINATED", "KEPT", "ELIMINATION_ORDER", "SQRT3", "ENGINES", "TimedBasis",
@@ -57,6 +58,8 @@ __all__ = [
     "Certificate", "membership_certificate", "lift_certificate", "IdealComparison", "compare_ideals",
     "basis_properties", "dimension", "Component", "components", "vanishes_on",
     "self_motion_system", "self_motion_elimination", "self_motion_orientations",
+    "self_motion_conditions_on_pose", "lift_to_quaternion", "rotation_of", "sphere",
+    "gradients_parallel", "curve_tangent_in_surface",
 ]
 
 #: Variables eliminated (paper, section 3): the six actuated joints, the position and q1.
@@ -679,20 +682,12 @@ def components(basis, gens, order: str = "lex") -> list:
 # ---------------------------------------------------------------------------
 # The self-motion elimination (Eq. (23))
 # ---------------------------------------------------------------------------
-def _conditions(design):
-    from . import paper
-    try:
-        from .selfmotion import self_motion_conditions
-    except ImportError:  # stand-in until the self-motion chapter lands
-        return paper.printed_self_motion_conditions()
-    return list(self_motion_conditions(design))
-
-
 def self_motion_system(design: Design, with_unit_norm: bool = True) -> list:
     """The polynomials whose common zeros are the poses of the self-motion.
 
     The six constraint equations (Eqs. (12)-(17)), the self-motion conditions
-    on the actuated joints and, unless ``with_unit_norm`` is False, the
+    on the actuated joints as computed by
+    :func:`ppps.selfmotion.self_motion_conditions` and, unless ``with_unit_norm`` is False, the
     unit-norm relation of the quaternion.
 
     Examples
@@ -703,7 +698,7 @@ def self_motion_system(design: Design, with_unit_norm: bool = True) -> list:
     """
     if not isinstance(design, Design):
         raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
-    polys = list(constraint_equations(design)) + _conditions(design)
+    polys = list(constraint_equations(design)) + list(self_motion_conditions(design))
     if with_unit_norm:
         polys.append(unit_norm())
     return polys
@@ -736,3 +731,137 @@ def self_motion_orientations(design: Design) -> sp.GroebnerBasis:
     q4**3 - q4
     """
     return self_motion_elimination(design).basis()
+
+
+def self_motion_conditions_on_pose(design: Design) -> list:
+    """The self-motion conditions written in the pose: joints replaced by the constraint equations.
+
+    Each constraint equation is ``rho - (function of the pose)`` for one
+    actuated joint; substituting these into the conditions of
+    :func:`ppps.selfmotion.self_motion_conditions` gives polynomials in the
+    pose alone; they are returned row-reduced (the same linear span, hence the
+    same ideal).  For the paper's design they are q1*q2 + q3*q4,
+    q1*q3 - q2*q4 and q1*q4: free of x, y, z (paper, section 3, last paragraph).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> self_motion_conditions_on_pose(paper_design())
+    [q1*q2 + q3*q4, q1*q3 - q2*q4, q1*q4]
+    """
+    if not isinstance(design, Design):
+        raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
+    joint_values = {}
+    for eq in constraint_equations(design):
+        (rho,) = [a for a in S.actuated if eq.has(a)]
+        joint_values[rho] = sp.solve(eq, rho)[0]
+    on_pose = [sp.expand(c.subs(joint_values)) for c in self_motion_conditions(design)]
+    monomials = sorted(set().union(*(sp.Poly(p, *S.pose).monoms() for p in on_pose)), reverse=True)
+    matrix = sp.Matrix([[sp.Poly(p, *S.pose).coeff_monomial(m) for m in monomials] for p in on_pose])
+    rref, pivots = matrix.rref(simplify=True)
+    rows = [sum((sp.nsimplify(rref[i, j]) * sp.Mul(*[v**k for v, k in zip(S.pose, m)])
+                 for j, m in enumerate(monomials)), sp.Integer(0)) for i in range(len(pivots))]
+    return [sp.expand(r) for r in rows]
+
+
+def lift_to_quaternion(component: Component) -> list:
+    """The unit quaternions above a component in (q2, q3, q4): q1 recovered from |q| = 1.
+
+    Returns the irreducible pieces (see :func:`components`) of the component's
+    ideal plus the unit-norm relation, in the generators (q1, q2, q3, q4).
+
+    Examples
+    --------
+    >>> c = Component((S.q2, S.q3, S.q4), KEPT, 0, ((0, 0, 0),))
+    >>> [p.points for p in lift_to_quaternion(c)]
+    [((-1, 0, 0, 0),), ((1, 0, 0, 0),)]
+    """
+    if not isinstance(component, Component):
+        raise TypeError(f"component must be a Component, got {type(component).__name__}")
+    return components(list(component.exprs) + [unit_norm()], S.quaternion)
+
+
+def rotation_of(component: Component) -> dict:
+    """Rotation angle and axis of the unit quaternions of a piece in (q1, q2, q3, q4).
+
+    With q = (cos(t/2), sin(t/2) u) the rotation has angle t about the unit
+    axis u.  The angle is read from q1 when q1 is constant on the piece
+    (q1 >= 0 is taken, the paper's convention); the axis is the direction of
+    (q2, q3, q4).
+
+    Returns
+    -------
+    dict
+        ``angle`` (SymPy number or ``None`` when q1 varies), ``q1``, and
+        ``axis``: a LaTeX description of the set of axes.
+
+    Examples
+    --------
+    >>> c = Component((S.q1 - 1, S.q2, S.q3, S.q4), S.quaternion, 0, ((1, 0, 0, 0),))
+    >>> rotation_of(c)["angle"]
+    0
+    """
+    if not isinstance(component, Component) or tuple(component.gens) != tuple(S.quaternion):
+        raise ValueError("rotation_of needs a Component in the generators (q1, q2, q3, q4)")
+    q1_value = None
+    for e in component.exprs:
+        if e.free_symbols == {S.q1} and sp.degree(e, S.q1) == 1:
+            q1_value = sp.solve(e, S.q1)[0]
+    if q1_value is None and component.points:
+        values = {abs(p[0]) for p in component.points}
+        if len(values) == 1:
+            q1_value = values.pop()
+    angle = None if q1_value is None else sp.simplify(2 * sp.acos(abs(q1_value)))
+    vector = [e for e in component.exprs if not e.has(S.q1)]
+    if component.points:
+        axes = sorted({tuple(sp.sign(p[0]) * c if p[0] != 0 else c for c in p[1:]) for p in component.points}, key=str)
+        axis = ", ".join(sp.latex(sp.Matrix(a).T) for a in axes) if angle != 0 else "none (identity)"
+    else:
+        axis = r"(q_2, q_3, q_4) \text{ with } " + r",\ ".join(f"{sp.latex(sp.factor(e))} = 0" for e in vector)
+    return {"q1": q1_value, "angle": angle, "axis": axis}
+
+
+def sphere() -> sp.Expr:
+    """The unit sphere q2^2 + q3^2 + q4^2 - 1 of the (q2, q3, q4) space (q1 = 0 there).
+
+    Unit quaternions with q1 >= 0 fill the closed unit ball of (q2, q3, q4); its
+    boundary sphere holds the half-turns (q1 = 0).
+    """
+    return S.q2**2 + S.q3**2 + S.q4**2 - 1
+
+
+def gradients_parallel(f, g, on, gens=KEPT) -> bool:
+    """True when grad f x grad g reduces to zero modulo the basis ``on``.
+
+    On a set where both f and g vanish, parallel gradients mean the two
+    surfaces have the same tangent plane there (they touch).
+
+    Examples
+    --------
+    >>> gradients_parallel(sphere(), S.q2**2 + S.q3**2 + 2*S.q4**2 - 1, [S.q4, S.q2**2 + S.q3**2 - 1])
+    True
+    """
+    gens = tuple(gens)
+    if len(gens) != 3:
+        raise ValueError("gradients_parallel works in three variables")
+    a = sp.Matrix([sp.diff(f, v) for v in gens])
+    b = sp.Matrix([sp.diff(g, v) for v in gens])
+    return all(vanishes_on(c, on, gens) for c in a.cross(b))
+
+
+def curve_tangent_in_surface(curve, surface, gens=KEPT) -> bool:
+    """True when the tangent of the curve (two equations) is orthogonal to grad(surface) along it.
+
+    The curve's tangent is grad c1 x grad c2; its dot product with the
+    surface's gradient is reduced modulo the curve's basis.
+
+    Examples
+    --------
+    >>> curve_tangent_in_surface([S.q4, S.q2**2 + S.q3**2 - 1], S.q2**2 + S.q3**2 + 2*S.q4**2 - 1)
+    True
+    """
+    gens = tuple(gens)
+    c1, c2 = curve
+    grad = lambda h: sp.Matrix([sp.diff(h, v) for v in gens])  # noqa: E731
+    tangent = grad(c1).cross(grad(c2))
+    return vanishes_on(tangent.dot(grad(surface)), list(curve), gens)
