@@ -17,7 +17,8 @@ from .design import Design  # noqa: E402
 from .geometry import base_points, leg_frame, platform_points, rotation_matrix  # noqa: E402
 from .kinematics import inverse_kinematics, validate_pose  # noqa: E402
 
-__all__ = ["STYLE", "COLORS", "apply_style", "robot_figure", "draw_robot", "draw_platform"]
+__all__ = ["STYLE", "COLORS", "apply_style", "robot_figure", "draw_robot", "draw_platform",
+           "self_motion_locus_figure"]
 
 COLORS = {
     "actuated": "#1f5fbf",
@@ -147,4 +148,133 @@ def robot_figure(design: Design, pose, *, title=None, elev=28, azim=-60):
     if title:
         ax.set_title(title)
     fig.subplots_adjust(left=0.0, right=1.0, bottom=0.02, top=0.98)
+    return fig
+
+
+# ---------------------------------------------------------------------------
+# Figure 4: where the self-motions live, in (q2, q3, q4)
+# ---------------------------------------------------------------------------
+def _revolution_profile(surface, q4_values):
+    """Radii r >= 0 with surface(r, 0, q4) = 0, for a surface of revolution about the q4 axis.
+
+    The surface is read as a polynomial in w = q2^2 + q3^2 and q4; for each q4
+    the real roots w >= 0 give r = sqrt(w).  Returns a list of (q4, r) arrays,
+    one per branch, clipped to the unit ball.
+    """
+    import sympy as sp
+    from . import symbols as S
+    w = sp.Symbol("w", nonnegative=True)
+    f = sp.expand(sp.sympify(surface))
+    if f.free_symbols - {S.q2, S.q3, S.q4}:
+        raise ValueError(f"a surface of Figure 4 must be a polynomial in q2, q3, q4; got {f}")
+    in_w = sp.expand(f.subs({S.q3: 0}).subs(S.q2, sp.sqrt(w)))
+    if in_w.has(sp.sqrt(w)) or sp.expand(in_w.subs(w, S.q2**2 + S.q3**2) - f) != 0:
+        raise ValueError(f"{f} is not a surface of revolution about the q4 axis")
+    poly = sp.Poly(in_w, w)
+    coeffs = [sp.lambdify(S.q4, c, "numpy") for c in poly.all_coeffs()]
+    branches = {}
+    for q4 in q4_values:
+        roots = np.roots([float(c(q4)) for c in coeffs]) if poly.degree() > 0 else []
+        good = sorted(x.real for x in roots if abs(x.imag) < 1e-9 and x.real >= -1e-12
+                      and x.real + q4**2 <= 1 + 1e-9)
+        for k, w_value in enumerate(good):
+            branches.setdefault(k, []).append((q4, np.sqrt(max(w_value, 0.0))))
+    return [np.array(v) for v in branches.values() if len(v) > 1]
+
+
+def _crossings(pts):
+    """Points of a sampled closed curve where q3 changes sign (its trace on the plane q3 = 0)."""
+    out = []
+    for a, b in zip(pts, np.roll(pts, -1, axis=0)):
+        if a[1] == 0:
+            out.append(a)
+        elif a[1] * b[1] < 0:
+            s = a[1] / (a[1] - b[1])
+            out.append(a + s * (b - a))
+    return np.array(out).reshape(-1, 3)
+
+
+def self_motion_locus_figure(curves, points, surfaces, *, elev=22, azim=-58):
+    """The self-motion orientations in (q2, q3, q4) with the singularity surfaces (paper's Figure 4).
+
+    Left: a 3-D view inside the unit ball of (q2, q3, q4) (unit quaternions
+    with q1 >= 0), with the unit sphere as a light wireframe.  Right: the
+    section by the plane q3 = 0, where tangencies show as touching curves.
+
+    Parameters
+    ----------
+    curves : list of (label, array of shape (n, 3))
+        Sampled curves of the locus (e.g. the circle), in (q2, q3, q4).
+    points : list of (label, (q2, q3, q4))
+        Isolated points of the locus.
+    surfaces : list of (label, SymPy polynomial in q2, q3, q4)
+        Surfaces of revolution about the q4 axis (the singularity surfaces),
+        drawn inside the unit ball.
+
+    Examples
+    --------
+    >>> from ppps import symbols as S
+    >>> t = np.linspace(0, 2 * np.pi, 50)
+    >>> fig = self_motion_locus_figure([("circle", np.c_[np.cos(t), np.sin(t), 0 * t])],
+    ...     [("origin", (0, 0, 0))], [("ellipsoid", S.q2**2 + S.q3**2 + 2*S.q4**2 - 1)])
+    >>> len(fig.axes)
+    2
+    """
+    from matplotlib.lines import Line2D
+    fig = plt.figure(figsize=(7.0, 4.8))
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    sec = fig.add_subplot(1, 2, 2)
+    colors = [COLORS["surface_a"], COLORS["surface_b"], "#9467bd", "#8c564b"]
+    q4_grid = np.linspace(-1, 1, 2001)
+    theta = np.linspace(0, 2 * np.pi, 61)
+    # unit sphere
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 25), np.linspace(0, np.pi, 13))
+    ax.plot_wireframe(np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v), color="#b0b0b0",
+                      linewidth=0.4, alpha=0.6)
+    tt = np.linspace(0, 2 * np.pi, 400)
+    sec.plot(np.cos(tt), np.sin(tt), color="#808080", linewidth=1.0, linestyle="--")
+    handles = [Line2D([], [], color="#808080", linestyle="--", label="unit sphere ($q_1 = 0$)")]
+    for k, (label, f) in enumerate(surfaces):
+        c = colors[k % len(colors)]
+        for br in _revolution_profile(f, q4_grid):
+            q4s, rs = br[:, 0], br[:, 1]
+            T, Q4 = np.meshgrid(theta, q4s)
+            R = np.repeat(rs[:, None], len(theta), axis=1)
+            ax.plot_surface(R * np.cos(T), R * np.sin(T), Q4, color=c, alpha=0.28, linewidth=0,
+                            shade=False, rstride=8, cstride=2)
+            for sign in (1, -1):
+                sec.plot(sign * rs, q4s, color=c, linewidth=1.8)
+        handles.append(Line2D([], [], color=c, linewidth=1.8, label=label))
+    for label, pts in curves:
+        pts = np.asarray(pts, dtype=float)
+        ax.plot(*pts.T, color=COLORS["accent"], linewidth=3.0, zorder=10)
+        cut = _crossings(pts)
+        sec.scatter(cut[:, 0], cut[:, 2], s=70, color=COLORS["accent"], zorder=10)
+        handles.append(Line2D([], [], color=COLORS["accent"], linewidth=3.0, marker="o", label=label))
+    markers = ["s", "D", "^", "v", "P"]
+    for k, (label, p) in enumerate(points):
+        p = np.asarray(p, dtype=float)
+        m = markers[k % len(markers)]
+        ax.scatter(*p, s=45, color="black", marker=m, depthshade=False, zorder=11)
+        if abs(p[1]) < 1e-9:
+            sec.scatter(p[0], p[2], s=45, color="black", marker=m, zorder=11)
+        handles.append(Line2D([], [], color="black", marker=m, linestyle="none", label=label))
+    ax.set_xlabel("$q_2$", labelpad=-6)
+    ax.set_ylabel("$q_3$", labelpad=-6)
+    ax.set_zlabel("$q_4$", labelpad=-6)
+    for setter in (ax.set_xticks, ax.set_yticks, ax.set_zticks):
+        setter([-1, 0, 1])
+    ax.tick_params(pad=-2, labelsize=8)
+    ax.set_box_aspect((1, 1, 1))
+    ax.view_init(elev=elev, azim=azim)
+    ax.set_title("quaternion ball ($q_1 \\geq 0$)", fontsize=10)
+    sec.set_aspect("equal")
+    sec.set_xlim(-1.15, 1.15)
+    sec.set_ylim(-1.15, 1.15)
+    sec.set_xlabel("$q_2$")
+    sec.set_ylabel("$q_4$")
+    sec.set_title("section $q_3 = 0$", fontsize=10)
+    sec.grid(True, linewidth=0.3, alpha=0.5)
+    fig.legend(handles=handles, loc="lower center", ncol=2, frameon=False, fontsize=8.5)
+    fig.subplots_adjust(left=0.0, right=0.98, bottom=0.27, top=0.94, wspace=0.3)
     return fig
