@@ -59,7 +59,7 @@ __all__ = [
     "basis_properties", "dimension", "Component", "components", "vanishes_on",
     "self_motion_system", "self_motion_elimination", "self_motion_orientations",
     "self_motion_conditions_on_pose", "lift_to_quaternion", "rotation_of", "sphere",
-    "gradients_parallel", "curve_tangent_in_surface",
+    "gradients_parallel", "curve_tangent_in_surface", "fibre",
 ]
 
 #: Variables eliminated (paper, section 3): the six actuated joints, the position and q1.
@@ -865,3 +865,39 @@ def curve_tangent_in_surface(curve, surface, gens=KEPT) -> bool:
     grad = lambda h: sp.Matrix([sp.diff(h, v) for v in gens])  # noqa: E731
     tangent = grad(c1).cross(grad(c2))
     return vanishes_on(tangent.dot(grad(surface)), list(curve), gens)
+
+
+def fibre(design: Design, pose, order: str = "lex", engine: str = "sympy") -> TimedBasis:
+    """All poses with the same actuated joints as ``pose``: the DKM fibre, as a timed Groebner basis.
+
+    The actuated joints are evaluated exactly at ``pose`` (give exact SymPy
+    numbers, e.g. rationals); the constraint equations with these values and
+    the unit-norm relation are then solved for the pose (x, y, z, q1, ..., q4).
+    The :func:`dimension` of the result tells whether the platform can move
+    with the actuators locked: 0 for finitely many assembly modes, 1 for a
+    self-motion (paper, section 3, last paragraph).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> home = dict(x=0, y=0, z=0, q1=0, q2=sp.Rational(3, 5), q3=sp.Rational(4, 5), q4=0)
+    >>> F = fibre(paper_design(), home)
+    >>> dimension(F.exprs, F.gens, F.order)
+    1
+    """
+    if not isinstance(design, Design):
+        raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
+    if not hasattr(pose, "keys"):
+        raise TypeError(f"pose must be a dict with keys x, y, z, q1, q2, q3, q4; got {type(pose).__name__}")
+    values = {S.by_name(str(k)): sp.nsimplify(v) for k, v in pose.items()}
+    if set(values) != set(S.pose):
+        raise ValueError("pose must give exactly x, y, z, q1, q2, q3, q4")
+    if sp.simplify(unit_norm().subs(values)) != 0:
+        raise ValueError("pose must have an exact unit quaternion")
+    eqs = constraint_equations(design)
+    joints = {}
+    for eq in eqs:
+        (rho,) = [a for a in S.actuated if eq.has(a)]
+        joints[rho] = sp.nsimplify(sp.solve(eq, rho)[0].subs(values))
+    polys = [sp.expand(eq.subs(joints)) for eq in eqs] + [unit_norm()]
+    return groebner_timed(polys, S.pose, order, engine, "DKM fibre through the pose")
