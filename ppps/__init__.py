@@ -28,3 +28,9 @@ from .selfmotion import self_motion_conditions  # noqa: E402
 
 __all__ += ["dkm", "selfmotion", "distance_equations", "dkm_polynomial", "direct_kinematics",
             "self_motion_conditions"]
+
+# Where the self-motions live: Groebner elimination (paper, end of section 3)
+from . import groebner  # noqa: E402
+from .groebner import self_motion_orientations  # noqa: E402
+
+__all__ += ["groebner", "self_motion_orientations"]

@@ -59,7 +59,7 @@ __all__ = [
     "basis_properties", "dimension", "Component", "components", "vanishes_on",
     "self_motion_system", "self_motion_elimination", "self_motion_orientations",
     "self_motion_conditions_on_pose", "lift_to_quaternion", "rotation_of", "sphere",
-    "gradients_parallel", "curve_tangent_in_surface", "fibre",
+    "gradients_parallel", "curve_tangent_in_surface", "fibre", "poses_on_fibre",
 ]
 
 #: Variables eliminated (paper, section 3): the six actuated joints, the position and q1.
@@ -901,3 +901,44 @@ def fibre(design: Design, pose, order: str = "lex", engine: str = "sympy") -> Ti
         joints[rho] = sp.nsimplify(sp.solve(eq, rho)[0].subs(values))
     polys = [sp.expand(eq.subs(joints)) for eq in eqs] + [unit_norm()]
     return groebner_timed(polys, S.pose, order, engine, "DKM fibre through the pose")
+
+
+def poses_on_fibre(fibre_basis: TimedBasis, quaternions) -> list:
+    """Positions completing given quaternions to poses of a fibre (numbers, for checks and drawings).
+
+    Each quaternion is substituted into the fibre's basis (see :func:`fibre`);
+    the remaining equations are solved for (x, y, z).  A quaternion that is
+    not on the fibre raises ``ValueError``.
+
+    Returns
+    -------
+    list of dict
+        Poses ``{x, y, z, q1, q2, q3, q4}`` as floats.
+
+    Examples
+    --------
+    >>> from ppps import paper_design, home_pose
+    >>> F = fibre(paper_design(), home_pose(paper_design()))
+    >>> round(poses_on_fibre(F, [(0, 1, 0, 0)])[0]["x"], 6)
+    1.154701
+    """
+    if not isinstance(fibre_basis, TimedBasis) or not set(S.pose) <= set(fibre_basis.gens):
+        raise TypeError("fibre_basis must be the TimedBasis of ppps.groebner.fibre")
+    out = []
+    for q in quaternions:
+        if len(q) != 4:
+            raise ValueError(f"a quaternion has four components, got {q!r}")
+        subs = dict(zip(S.quaternion, (sp.nsimplify(v) for v in q)))
+        if SQRT3 in fibre_basis.gens:
+            subs[SQRT3] = sp.sqrt(3)
+        eqs = [sp.expand(e.subs(subs)) for e in fibre_basis.exprs]
+        eqs = [e for e in eqs if e != 0]
+        if any(not e.free_symbols for e in eqs):
+            raise ValueError(f"the quaternion {q} is not on this fibre")
+        sol = sp.solve(eqs, [S.x, S.y, S.z], dict=True)
+        if len(sol) != 1 or set(sol[0]) != {S.x, S.y, S.z}:
+            raise ValueError(f"the position is not determined uniquely for the quaternion {q}")
+        pose = {str(k): float(v) for k, v in sol[0].items()}
+        pose.update({str(k): float(v) for k, v in zip(S.quaternion, q)})
+        out.append(pose)
+    return out
