@@ -19,3 +19,9 @@ __all__ = [
     "constraint_equations", "passive_joint_expressions", "inverse_kinematics", "home_pose",
     "validate_pose",
 ]
+
+# Parallel singularities (paper, section 3).
+from . import singularity  # noqa: E402
+from .singularity import jacobians, parallel_singularity, singularity_surfaces  # noqa: E402
+
+__all__ += ["singularity", "jacobians", "parallel_singularity", "singularity_surfaces"]

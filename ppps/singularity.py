@@ -1,0 +1,547 @@
+"""Velocity Jacobians and parallel singularities (paper, section 3, Eqs. (20)-(22), Figure 3).
+
+Twist convention
+----------------
+The twist of the platform is ``t = [v, omega]`` where ``v = dP/dt`` is the
+velocity of the platform's reference point P = C1 (the vertex whose
+coordinates are x, y, z) and ``omega`` is the angular velocity expressed in the
+*world* (base) frame.  For a unit quaternion q (scalar first) the rates are
+``dq/dt = 1/2 (0, omega) * q`` (quaternion product), i.e.
+``dq/dt = E(q) omega`` with :func:`quaternion_rate_matrix`.
+
+The Jacobians come from differentiating the six constraint equations
+``F(pose, rho) = 0`` of :func:`ppps.constraint_equations` with respect to time
+(paper, Eq. (20))::
+
+    dF/dt = (dF/dpose) T(q) t + (dF/drho) rho_dot = A t + B rho_dot = 0,
+    T(q) = blockdiag(I_3, E(q)),
+
+with rho_dot the six actuated joint rates in the paper's order
+(rho1y, rho1z, rho2y, rho2z, rho3y, rho3z).
+"""
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+import sympy as sp
+
+from . import symbols as S
+from .algebra import proportionality, reduce_unit_norm, unit_norm
+from .design import Design
+from .geometry import rotation_matrix
+from .kinematics import constraint_equations, inverse_kinematics, validate_pose
+
+__all__ = [
+    "quaternion_rate_matrix", "jacobians", "parallel_singularity", "eliminate_q1",
+    "singularity_surfaces", "classify_quadric", "surface_mesh", "nearest_singular_orientation",
+    "singular_family_orientations",
+    "jacobian_function", "finite_difference_jacobian", "smallest_singular_value",
+    "quaternion_product", "random_unit_quaternions",
+]
+
+_ORIENTATION = (S.q2, S.q3, S.q4)
+
+
+def _check_design(design):
+    if not isinstance(design, Design):
+        raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
+
+
+def quaternion_rate_matrix(q) -> sp.Matrix:
+    """The 4 x 3 matrix E(q) with dq/dt = E(q) omega, omega in the world frame.
+
+    It is ``dq/dt = 1/2 (0, omega) * q`` written as a matrix (the kinematics of
+    a scalar-first unit quaternion); used to turn the derivative of the
+    constraint equations into the Jacobian A of Eq. (20).
+
+    Examples
+    --------
+    >>> quaternion_rate_matrix((1, 0, 0, 0))
+    Matrix([
+    [  0,   0,   0],
+    [1/2,   0,   0],
+    [  0, 1/2,   0],
+    [  0,   0, 1/2]])
+    """
+    if len(q) != 4:
+        raise ValueError(f"a quaternion has four components (q1, q2, q3, q4), got {len(q)}")
+    a, b, c, d = (sp.sympify(v) for v in q)
+    return sp.Rational(1, 2) * sp.Matrix([[-b, -c, -d], [a, d, -c], [-d, a, b], [c, -b, a]])
+
+
+def jacobians(design: Design):
+    """The parallel and serial Jacobians (A, B) with A t + B rho_dot = 0 (paper, Eq. (20)).
+
+    Parameters
+    ----------
+    design : Design
+
+    Returns
+    -------
+    (A, B) : tuple of 6 x 6 SymPy matrices
+        ``A = (dF/dpose) T(q)`` acts on the twist t = [v, omega] (velocity of
+        C1, world-frame angular velocity; see the module docstring);
+        ``B = dF/drho`` acts on the actuated rates in the paper's order.
+        A depends on q1..q4 only; its angular columns are homogeneous
+        quadratics in q (the constants of R drop out when differentiated).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> A, B = jacobians(paper_design())
+    >>> B == sp.eye(6), A.shape
+    (True, (6, 6))
+    >>> A.free_symbols <= set(S.quaternion)
+    True
+    """
+    _check_design(design)
+    A, B = _jacobians(design)
+    return A.copy(), B.copy()
+
+
+@functools.lru_cache(maxsize=None)
+def _jacobians(design: Design):
+    F = sp.Matrix(constraint_equations(design))
+    T = sp.diag(sp.eye(3), quaternion_rate_matrix(S.quaternion))
+    A = (F.jacobian(S.pose) * T).applyfunc(sp.expand)
+    B = F.jacobian(S.actuated).applyfunc(sp.expand)
+    return A, B
+
+
+@functools.lru_cache(maxsize=None)
+def _det_A(design: Design) -> sp.Expr:
+    A, _ = _jacobians(design)
+    return sp.expand(A.det(method="berkowitz"))
+
+
+def _normalized(f) -> sp.Expr:
+    """``f`` made primitive with a positive leading coefficient (lex order q1 > ... > q4)."""
+    gens = [s for s in S.quaternion if s in f.free_symbols]
+    p = sp.Poly(f, *gens)
+    p = p.primitive()[1]
+    if p.LC() < 0:
+        p = -p
+    return p.as_expr()
+
+
+def _factor(expr):
+    """(constant, [(factor, multiplicity)]) of a polynomial in q, factors normalized."""
+    expr = sp.expand(expr)
+    gens = [s for s in S.quaternion if s in expr.free_symbols]
+    lc = sp.Poly(expr, *gens).LC()
+    monic = sp.expand(expr / lc)
+    coeffs = sp.Poly(monic, *gens).coeffs()
+    if not all(c.is_rational for c in coeffs):
+        lc, monic = sp.Integer(1), expr
+    _, pieces = sp.factor_list(monic, *gens)
+    factors = [(_normalized(f), m) for f, m in pieces if f.free_symbols]
+    product = sp.Mul(*(f**m for f, m in factors))
+    constant = sp.nsimplify(sp.radsimp(sp.cancel(expr / product)))
+    if sp.expand(expr - constant * product) != 0:  # pragma: no cover - a sympy failure
+        raise RuntimeError("factorization does not reproduce the polynomial")
+    return constant, factors
+
+
+def _order_key(item):
+    f, _ = item
+    return (sp.Poly(f, *S.quaternion).total_degree(), sp.default_sort_key(f))
+
+
+def parallel_singularity(design: Design):
+    """det A factorized on the unit quaternions (paper, Eq. (21)).
+
+    det A is a homogeneous polynomial of degree 6 in q1..q4.  It is factored
+    over the rationals (after dividing by its leading coefficient); every
+    factor proportional to q1^2 + q2^2 + q3^2 + q4^2 equals one on unit
+    quaternions and is folded into the constant.  That is the only use of the
+    unit-norm relation: the result equals det A exactly when multiplied by the
+    dropped powers of |q|^2, and equals it modulo the unit-norm relation as is.
+
+    Returns
+    -------
+    (constant, [(factor, multiplicity), ...])
+        ``det A = constant * prod(factor**multiplicity)`` modulo
+        ``q1^2 + q2^2 + q3^2 + q4^2 - 1``; factors are primitive with
+        integer coefficients and a positive leading coefficient, sorted by
+        degree.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> c, factors = parallel_singularity(paper_design())
+    >>> c
+    3*sqrt(3)/4
+    >>> factors
+    [(q1 - q4, 1), (q1 + q4, 1), (q1**2 - q2**2 - q3**2 + q4**2, 1)]
+    """
+    _check_design(design)
+    return _parallel_singularity(design)
+
+
+@functools.lru_cache(maxsize=None)
+def _parallel_singularity(design: Design):
+    det = _det_A(design)
+    constant, factors = _factor(det)
+    norm = unit_norm() + 1
+    kept = []
+    for f, m in factors:
+        if proportionality(f, norm) is not None:
+            constant *= proportionality(f, norm) ** m
+        else:
+            kept.append((f, m))
+    kept.sort(key=_order_key)
+    product = sp.Mul(*(f**m for f, m in kept))
+    k = proportionality(det, product, modulo_unit_norm=True)
+    if k is None or sp.simplify(k - constant) != 0:  # pragma: no cover - guards the algebra above
+        raise RuntimeError("det A is not the product of its factors modulo the unit norm")
+    return sp.nsimplify(constant), kept
+
+
+def eliminate_q1(factor) -> sp.Expr:
+    """The condition on (q2, q3, q4) for ``factor = 0`` at some unit quaternion (paper, Eq. (22)).
+
+    A factor even in q1 is reduced with q1^2 = 1 - q2^2 - q3^2 - q4^2.  A factor
+    that is not (such as q1 - q4) is first multiplied by its image under
+    q1 -> -q1 (here (q1 - q4)(q1 + q4) = q1^2 - q4^2), which is the resultant
+    with the unit-norm relation up to a square: the orientation (q2, q3, q4)
+    is singular for q1 = sqrt(1 - q2^2 - q3^2 - q4^2) or for -q1.
+
+    Returns
+    -------
+    sympy.Expr
+        A polynomial in q2, q3, q4, primitive with a positive leading coefficient.
+
+    Examples
+    --------
+    >>> eliminate_q1(S.q1 - S.q4)
+    q2**2 + q3**2 + 2*q4**2 - 1
+    """
+    f = sp.expand(sp.sympify(factor))
+    if not f.free_symbols <= set(S.quaternion):
+        raise ValueError(f"a factor must be a polynomial in q1..q4, got free symbols {f.free_symbols}")
+    mirrored = sp.expand(f.subs(S.q1, -S.q1))
+    if sp.expand(f - mirrored) != 0 and sp.expand(f + mirrored) != 0:
+        f = sp.expand(f * mirrored)
+    r = reduce_unit_norm(f)
+    if S.q1 in r.free_symbols:  # pragma: no cover - f is even in q1 by construction
+        raise RuntimeError("q1 was not eliminated")
+    if not r.free_symbols:
+        raise ValueError(f"{factor} vanishes nowhere or everywhere on the unit quaternions")
+    return _normalized(sp.sqf_part(r))
+
+
+def singularity_surfaces(design: Design) -> list:
+    """The singularity surfaces in (q2, q3, q4): factors of det A with q1 eliminated (Eq. (22)).
+
+    Each factor of :func:`parallel_singularity` goes through
+    :func:`eliminate_q1`; factors that give the same surface (q1 - q4 and
+    q1 + q4) are listed once, in the order of first appearance.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> singularity_surfaces(paper_design())
+    [q2**2 + q3**2 + 2*q4**2 - 1, 2*q2**2 + 2*q3**2 - 1]
+    """
+    _check_design(design)
+    out = []
+    for f, _ in parallel_singularity(design)[1]:
+        g = eliminate_q1(f)
+        if not any(proportionality(g, h) is not None for h in out):
+            out.append(g)
+    return out
+
+
+def _quadric_parts(surface):
+    f = sp.expand(sp.sympify(surface))
+    if not f.free_symbols <= set(_ORIENTATION):
+        raise ValueError(f"a surface must be a polynomial in q2, q3, q4, got {f}")
+    p = sp.Poly(f, *_ORIENTATION)
+    if p.total_degree() != 2:
+        raise ValueError(f"not a quadric (degree {p.total_degree()}): {f}")
+    M = sp.Matrix(3, 3, lambda i, j: sp.diff(f, _ORIENTATION[i], _ORIENTATION[j]) / 2)
+    b = sp.Matrix([sp.diff(f, s).subs({v: 0 for v in _ORIENTATION}) for s in _ORIENTATION])
+    c = f.subs({v: 0 for v in _ORIENTATION})
+    return M, b, c
+
+
+def classify_quadric(surface) -> dict:
+    """Type and dimensions of a quadric surface f(q2, q3, q4) = 0 centred at the origin.
+
+    Used to decide whether the surfaces of Eq. (22) are the cylinder and the
+    ellipsoid the paper names.  The surface is written u^T M u + c = 0; with
+    no linear term, the eigenvalues of M (scaled by -c) fix the type and the
+    semi-axes 1/sqrt(lambda_i / -c), the eigenvectors the axes.
+
+    Returns
+    -------
+    dict
+        ``type`` (e.g. ``"spheroid (oblate)"``, ``"circular cylinder"``),
+        ``semi_axes``: list of (length, direction) for the finite axes,
+        ``axis``: direction of a cylinder's axis (or ``None``).
+
+    Examples
+    --------
+    >>> classify_quadric(2*S.q2**2 + 2*S.q3**2 - 1)["type"]
+    'circular cylinder'
+    >>> classify_quadric(S.q2**2 + S.q3**2 + 2*S.q4**2 - 1)["semi_axes"][0][0]
+    sqrt(2)/2
+    """
+    M, b, c = _quadric_parts(surface)
+    if any(v != 0 for v in b):
+        raise ValueError(f"only quadrics centred at the origin (no linear terms) are classified: {surface}")
+    if c == 0:
+        return {"type": "cone or degenerate quadric", "semi_axes": [], "axis": None}
+    pairs = []
+    for lam, _, vecs in (M / -c).eigenvects():
+        for v in vecs:
+            pairs.append((sp.nsimplify(lam), list(v / v.norm())))
+    pairs.sort(key=lambda p: -float(p[0]))
+    signs = [sp.sign(lam) for lam, _ in pairs]
+    pos, zero, neg = signs.count(1), signs.count(0), signs.count(-1)
+    semi = [(sp.radsimp(1 / sp.sqrt(lam)), v) for lam, v in pairs if lam > 0]
+    axis = next((v for lam, v in pairs if lam == 0), None)
+    lengths = [s for s, _ in semi]
+    if pos == 3:
+        if len(set(lengths)) == 1:
+            kind = "sphere"
+        elif len(set(lengths)) == 2:
+            # lengths ascend: two long equal axes and a short one make a flattened (oblate) spheroid
+            kind = "spheroid (oblate)" if lengths[1] == lengths[2] else "spheroid (prolate)"
+        else:
+            kind = "ellipsoid"
+    elif pos == 2 and zero == 1:
+        kind = "circular cylinder" if lengths[0] == lengths[1] else "elliptic cylinder"
+    elif pos == 1 and zero == 2:
+        kind = "pair of parallel planes"
+    elif pos == 2 and neg == 1:
+        kind = "hyperboloid of one sheet"
+    elif pos == 1 and neg == 2:
+        kind = "hyperboloid of two sheets"
+    elif pos == 1 and neg == 1:
+        kind = "hyperbolic cylinder"
+    else:
+        kind = "empty (no real points)"
+    return {"type": kind, "semi_axes": semi, "axis": axis}
+
+
+def surface_mesh(surface, resolution: int = 60):
+    """Points of a quadric surface f(q2, q3, q4) = 0 inside the unit ball, for plotting (Figure 3).
+
+    Ellipsoids and elliptic cylinders are parametrized in their principal
+    axes; a cylinder is cut exactly by the unit sphere (its height varies with
+    the angle around the axis).  Points outside the ball are NaN.
+
+    Parameters
+    ----------
+    surface : sympy.Expr in q2, q3, q4
+    resolution : int
+        Number of samples along each parameter (at least 8).
+
+    Returns
+    -------
+    (Q2, Q3, Q4) : three arrays of shape (resolution, resolution)
+
+    Examples
+    --------
+    >>> Q2, Q3, Q4 = surface_mesh(2*S.q2**2 + 2*S.q3**2 - 1, 16)
+    >>> Q2.shape, bool(np.nanmax(Q2**2 + Q3**2 + Q4**2) <= 1 + 1e-12)
+    ((16, 16), True)
+    """
+    if isinstance(resolution, bool) or not isinstance(resolution, (int, np.integer)) or resolution < 8:
+        raise ValueError(f"resolution must be an integer of at least 8, got {resolution!r}")
+    info = classify_quadric(surface)
+    axes = [(float(s), np.array([float(c) for c in v])) for s, v in info["semi_axes"]]
+    t = np.linspace(0.0, 2 * np.pi, resolution)
+    if info["type"] in ("sphere", "ellipsoid", "spheroid (oblate)", "spheroid (prolate)"):
+        phi = np.linspace(0.0, np.pi, resolution)
+        T, PHI = np.meshgrid(t, phi)
+        (a, ea), (b, eb), (c, ec) = axes
+        pts = (a * np.cos(T) * np.sin(PHI))[..., None] * ea + (b * np.sin(T) * np.sin(PHI))[..., None] * eb \
+            + (c * np.cos(PHI))[..., None] * ec
+    elif info["type"] in ("circular cylinder", "elliptic cylinder"):
+        (a, ea), (b, eb) = axes
+        axis = np.array([float(c) for c in info["axis"]])
+        s = np.linspace(-1.0, 1.0, resolution)
+        T, SS = np.meshgrid(t, s)
+        ring = (a * np.cos(T))[..., None] * ea + (b * np.sin(T))[..., None] * eb
+        height = np.sqrt(np.clip(1.0 - np.sum(ring**2, axis=-1), 0.0, None))
+        pts = ring + (SS * height)[..., None] * axis
+    else:
+        raise ValueError(f"cannot mesh a {info['type']}: {surface}")
+    outside = np.sum(pts**2, axis=-1) > 1.0 + 1e-12
+    pts[outside] = np.nan
+    return pts[..., 0], pts[..., 1], pts[..., 2]
+
+
+def nearest_singular_orientation(surface, avoid=()) -> tuple:
+    """A unit quaternion (q1 >= 0) of ``surface`` closest to the identity, exactly.
+
+    The points of the quadric nearest the origin of (q2, q3, q4) (the ends of
+    its shortest semi-axes) have the largest q1, i.e. the smallest rotation
+    angle.  When several semi-axes are shortest, the first whose end is on none
+    of the surfaces in ``avoid`` is taken, so that the orientation represents
+    this family alone.
+
+    Examples
+    --------
+    >>> nearest_singular_orientation(S.q2**2 + S.q3**2 + 2*S.q4**2 - 1)
+    (sqrt(2)/2, 0, 0, sqrt(2)/2)
+    >>> nearest_singular_orientation(2*S.q2**2 + 2*S.q3**2 - 1, avoid=[2*S.q2**2 + 2*S.q4**2 - 1])
+    (sqrt(2)/2, 0, sqrt(2)/2, 0)
+    """
+    info = classify_quadric(surface)
+    if not info["semi_axes"]:
+        raise ValueError(f"{surface} has no finite semi-axis")
+    shortest = min(float(p[0]) for p in info["semi_axes"])
+    if shortest > 1:
+        raise ValueError(f"{surface} has no point inside the unit ball")
+    candidates = []
+    for length, direction in info["semi_axes"]:
+        if abs(float(length) - shortest) < 1e-12:
+            vec = [sp.radsimp(length * c) for c in direction]
+            candidates.append((sp.radsimp(sp.sqrt(1 - sum(c**2 for c in vec))), *vec))
+
+    def on(other, q):
+        return sp.expand(sp.sympify(other).subs(dict(zip(_ORIENTATION, q[1:])))) == 0
+
+    for q in candidates:
+        if not any(on(other, q) for other in avoid):
+            return q
+    return candidates[0]
+
+
+def singular_family_orientations(design: Design) -> list:
+    """One orientation per singularity surface of ``design`` (on that surface only, if possible).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> [q[3] for q in singular_family_orientations(paper_design())]
+    [sqrt(2)/2, 0]
+    """
+    surfaces = singularity_surfaces(design)
+    return [nearest_singular_orientation(f, avoid=[g for g in surfaces if g is not f]) for f in surfaces]
+
+
+# ---------------------------------------------------------------------------
+# Numerics: Jacobians at poses, finite differences, singular values.
+# ---------------------------------------------------------------------------
+
+@functools.lru_cache(maxsize=None)
+def jacobian_function(design: Design):
+    """A NumPy function q -> A(q) (shape (..., 6, 6)) of :func:`jacobians`' A.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> jacobian_function(paper_design())(np.array([1.0, 0, 0, 0])).shape
+    (6, 6)
+    """
+    _check_design(design)
+    A, _ = _jacobians(design)
+    f = sp.lambdify(S.quaternion, A, "numpy")
+
+    def evaluate(q):
+        q = np.asarray(q, dtype=float)
+        if q.shape[-1:] != (4,):
+            raise ValueError(f"quaternions must have a last axis of length 4, got shape {q.shape}")
+        if not np.all(np.isfinite(q)):
+            raise ValueError("quaternions must be finite")
+        flat = q.reshape(-1, 4)
+        out = np.array([np.array(f(*row), dtype=float) for row in flat])
+        return out.reshape(q.shape[:-1] + (6, 6))
+
+    return evaluate
+
+
+def quaternion_product(a, b) -> np.ndarray:
+    """The product a * b of two scalar-first quaternions (NumPy).
+
+    Examples
+    --------
+    >>> quaternion_product([0, 1, 0, 0], [0, 0, 1, 0])
+    array([0., 0., 0., 1.])
+    """
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if a.shape[-1:] != (4,) or b.shape[-1:] != (4,):
+        raise ValueError("quaternions must have a last axis of length 4")
+    a0, av, b0, bv = a[..., 0], a[..., 1:], b[..., 0], b[..., 1:]
+    scalar = a0 * b0 - np.sum(av * bv, axis=-1)
+    vector = a0[..., None] * bv + b0[..., None] * av + np.cross(av, bv)
+    return np.concatenate([scalar[..., None], vector], axis=-1)
+
+
+def _moved_pose(pose, twist, h):
+    v, w = np.asarray(twist[:3]), np.asarray(twist[3:])
+    angle = h * np.linalg.norm(w)
+    axis = w / np.linalg.norm(w) if angle else np.zeros(3)
+    dq = np.concatenate([[math.cos(angle / 2)], math.sin(angle / 2) * axis])
+    q = quaternion_product(dq, [pose["q1"], pose["q2"], pose["q3"], pose["q4"]])
+    q /= np.linalg.norm(q)
+    return {"x": pose["x"] + h * v[0], "y": pose["y"] + h * v[1], "z": pose["z"] + h * v[2],
+            "q1": q[0], "q2": q[1], "q3": q[2], "q4": q[3]}
+
+
+def finite_difference_jacobian(design: Design, pose, h: float = 1e-6) -> np.ndarray:
+    """d rho_actuated / d t at ``pose`` by central differences of the inverse kinematics.
+
+    The platform is moved by h times each unit twist (translation of C1,
+    rotation about a world axis through C1), independently of the symbolic
+    derivation; with Eq. (20), A = -B times this matrix.
+
+    Examples
+    --------
+    >>> from ppps import paper_design, home_pose
+    >>> J = finite_difference_jacobian(paper_design(), home_pose(paper_design()))
+    >>> J.shape
+    (6, 6)
+    """
+    _check_design(design)
+    p = validate_pose(pose)
+    if not (isinstance(h, float) and 0 < h < 1e-2):
+        raise ValueError(f"h must be a float in (0, 0.01), got {h!r}")
+    names = [str(s) for s in S.actuated]
+    cols = []
+    for j in range(6):
+        twist = np.eye(6)[j]
+        plus = inverse_kinematics(design, _moved_pose(p, twist, h))
+        minus = inverse_kinematics(design, _moved_pose(p, twist, -h))
+        cols.append([(plus[n] - minus[n]) / (2 * h) for n in names])
+    return np.array(cols).T
+
+
+def smallest_singular_value(design: Design, q) -> np.ndarray:
+    """The smallest singular value of A at quaternions ``q`` (shape (..., 4)).
+
+    Since B is the identity, it measures the distance of A to a singular
+    matrix, i.e. to a parallel singularity.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> bool(smallest_singular_value(paper_design(), [2**-0.5, 0, 0, 2**-0.5]) < 1e-12)
+    True
+    """
+    A = jacobian_function(design)(q)
+    return np.linalg.svd(A, compute_uv=False)[..., -1]
+
+
+def random_unit_quaternions(n: int, seed: int) -> np.ndarray:
+    """``n`` uniformly distributed unit quaternions with q1 >= 0 (shape (n, 4)).
+
+    Examples
+    --------
+    >>> q = random_unit_quaternions(5, 0)
+    >>> bool(np.allclose(np.sum(q**2, axis=1), 1) and np.all(q[:, 0] >= 0))
+    True
+    """
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+        raise ValueError(f"n must be a positive integer, got {n!r}")
+    rng = np.random.default_rng(seed)
+    q = rng.normal(size=(n, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    q[q[:, 0] < 0] *= -1
+    return q
