@@ -4,6 +4,7 @@ parts:
   - caption: The study
     chapters:
       - file: 01-geometry
+      - file: 04-self-motion-orientations
   - caption: Back matter
     chapters:
       - file: references

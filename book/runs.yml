@@ -9,3 +9,11 @@ runs:
       design_name: paper
       seed: 2018
       n_random: 25
+  - template: notebooks/04-self-motion-orientations.ipynb
+    output: 04-self-motion-orientations
+    parameters:
+      edge: 1
+      leg_angles_deg: [0, 120, -120]
+      design_name: paper
+      seed: 2018
+      n_random: 25

@@ -34,6 +34,7 @@ from . import groebner  # noqa: E402
 from .groebner import self_motion_orientations  # noqa: E402
 
 __all__ += ["groebner", "self_motion_orientations"]
+
 # Parallel singularities (paper, section 3).
 from . import singularity  # noqa: E402
 from .singularity import jacobians, parallel_singularity, singularity_surfaces  # noqa: E402

@@ -73,6 +73,9 @@ SQRT3 = sp.Symbol("s")
 #: The Groebner engines this module knows.
 ENGINES = ("sympy", "flint", "singular")
 
+#: Residual accepted by :func:`poses_on_fibre` for floating-point quaternions.
+TOLERANCE = 1e-9
+
 _ORDERS = {"lex": ("lex", "lp"), "grevlex": ("degrevlex", "dp")}
 
 
@@ -815,7 +818,7 @@ def rotation_of(component: Component) -> dict:
     vector = [e for e in component.exprs if not e.has(S.q1)]
     if component.points:
         axes = sorted({tuple(sp.sign(p[0]) * c if p[0] != 0 else c for c in p[1:]) for p in component.points}, key=str)
-        axis = ", ".join(sp.latex(sp.Matrix(a).T) for a in axes) if angle != 0 else "none (identity)"
+        axis = ", ".join(sp.latex(sp.Matrix(a).T) for a in axes) if angle != 0 else r"\text{none (identity)}"
     else:
         axis = r"(q_2, q_3, q_4) \text{ with } " + r",\ ".join(f"{sp.latex(sp.factor(e))} = 0" for e in vector)
     return {"q1": q1_value, "angle": angle, "axis": axis}
@@ -907,8 +910,10 @@ def poses_on_fibre(fibre_basis: TimedBasis, quaternions) -> list:
     """Positions completing given quaternions to poses of a fibre (numbers, for checks and drawings).
 
     Each quaternion is substituted into the fibre's basis (see :func:`fibre`);
-    the remaining equations are solved for (x, y, z).  A quaternion that is
-    not on the fibre raises ``ValueError``.
+    the basis elements free of the position must vanish (exactly for
+    rational input, to :data:`TOLERANCE` for floats), and the others are
+    solved for (x, y, z).  A quaternion that is not on the fibre raises
+    ``ValueError``.
 
     Returns
     -------
@@ -924,21 +929,22 @@ def poses_on_fibre(fibre_basis: TimedBasis, quaternions) -> list:
     """
     if not isinstance(fibre_basis, TimedBasis) or not set(S.pose) <= set(fibre_basis.gens):
         raise TypeError("fibre_basis must be the TimedBasis of ppps.groebner.fibre")
+    position = {S.x, S.y, S.z}
+    fix_s = {SQRT3: sp.sqrt(3)} if SQRT3 in fibre_basis.gens else {}
+    on_q = [e.subs(fix_s) for e in fibre_basis.exprs if not (e.free_symbols & position)]
+    placing = [e.subs(fix_s) for e in fibre_basis.exprs if e.free_symbols & position]
+    solved = sp.solve(placing, [S.x, S.y, S.z], dict=True)
+    if len(solved) != 1 or set(solved[0]) != position:
+        raise ValueError("the fibre does not give the position as a function of the quaternion")
     out = []
     for q in quaternions:
         if len(q) != 4:
             raise ValueError(f"a quaternion has four components, got {q!r}")
-        subs = dict(zip(S.quaternion, (sp.nsimplify(v) for v in q)))
-        if SQRT3 in fibre_basis.gens:
-            subs[SQRT3] = sp.sqrt(3)
-        eqs = [sp.expand(e.subs(subs)) for e in fibre_basis.exprs]
-        eqs = [e for e in eqs if e != 0]
-        if any(not e.free_symbols for e in eqs):
+        exact = all(isinstance(v, (int, sp.Rational, sp.Integer)) for v in q)
+        subs = dict(zip(S.quaternion, (sp.nsimplify(v) if exact else sp.Float(v, 30) for v in q)))
+        if any(abs(complex(sp.expand(e.subs(subs)))) > (0 if exact else TOLERANCE) for e in on_q):
             raise ValueError(f"the quaternion {q} is not on this fibre")
-        sol = sp.solve(eqs, [S.x, S.y, S.z], dict=True)
-        if len(sol) != 1 or set(sol[0]) != {S.x, S.y, S.z}:
-            raise ValueError(f"the position is not determined uniquely for the quaternion {q}")
-        pose = {str(k): float(v) for k, v in sol[0].items()}
+        pose = {str(k): float(v.subs(subs)) for k, v in solved[0].items()}
         pose.update({str(k): float(v) for k, v in zip(S.quaternion, q)})
         out.append(pose)
     return out

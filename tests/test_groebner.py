@@ -129,7 +129,8 @@ def test_components(orientations):
 
 
 def test_circle_lies_on_ellipsoid_touching_the_sphere():
-    ellipsoid, cylinder = paper.printed_singularity_surfaces()
+    ellipsoid, cylinder = ppps.singularity_surfaces(DESIGN)
+    assert ppps.singularity.classify_quadric(cylinder)["type"] == "circular cylinder"
     circle = [S.q4, S.q2**2 + S.q3**2 - 1]
     assert gb.vanishes_on(ellipsoid, circle, gb.KEPT)
     assert gb.curve_tangent_in_surface(circle, ellipsoid)
@@ -139,6 +140,21 @@ def test_circle_lies_on_ellipsoid_touching_the_sphere():
     contact = gb.groebner_timed([ellipsoid, gb.sphere()], gb.KEPT)
     assert gb.vanishes_on(S.q4**2, contact.exprs, gb.KEPT)
     assert not gb.vanishes_on(S.q4, contact.exprs, gb.KEPT)
+
+
+def test_det_a_vanishes_doubly_on_the_circle_and_not_at_the_points(orientations):
+    constant, factors = ppps.parallel_singularity(DESIGN)
+    det_a = constant * sp.Mul(*(f**m for f, m in factors))
+    circle = [S.q1, S.q4, S.q2**2 + S.q3**2 - 1]
+    square = gb.groebner_timed([a * b for a in circle for b in circle], S.quaternion)
+    assert gb.vanishes_on(det_a, square.exprs, S.quaternion)
+    for q in [(1, 0, 0, 0), (0, 0, 0, 1), (0, 0, 0, -1)]:
+        assert det_a.subs(dict(zip(S.quaternion, q))) != 0
+    # numerically, with the Jacobian itself at a random point of the circle
+    A, _ = ppps.jacobians(DESIGN)
+    phi = 0.7
+    Anum = np.array(A.subs({S.q1: 0, S.q2: np.cos(phi), S.q3: np.sin(phi), S.q4: 0}).evalf(), dtype=float)
+    assert np.linalg.svd(Anum, compute_uv=False)[-1] < 1e-12
 
 
 def test_fibre_dimension():
