@@ -54,7 +54,7 @@ from .selfmotion import self_motion_conditions
 
 __all__ = [
     "ELIMINATED", "KEPT", "ELIMINATION_ORDER", "SQRT3", "ENGINES", "TimedBasis",
-    "groebner_timed", "eliminate", "available_engines", "lift_sqrt3",
+    "groebner_timed", "timed", "eliminate", "available_engines", "lift_sqrt3",
     "Certificate", "membership_certificate", "lift_certificate", "IdealComparison", "compare_ideals",
     "basis_properties", "dimension", "Component", "components", "vanishes_on",
     "self_motion_system", "self_motion_elimination", "self_motion_orientations",
@@ -309,6 +309,23 @@ def _sort(exprs, gens, order):
     return tuple(sorted(exprs, key=lambda e: key(sp.Poly(e, *gens).monoms(order=order)[0]), reverse=True))
 
 
+def timed(function, *args, **kwargs):
+    """Call ``function(*args, **kwargs)``; return ``(result, seconds)`` (wall clock).
+
+    For Groebner-based steps that do not return a :class:`TimedBasis`
+    (such as :func:`components`).
+
+    Examples
+    --------
+    >>> result, seconds = timed(sum, [1, 2, 3])
+    >>> result, seconds >= 0
+    (6, True)
+    """
+    start = time.perf_counter()
+    result = function(*args, **kwargs)
+    return result, time.perf_counter() - start
+
+
 def eliminate(polys, eliminated, kept, engine: str = "sympy", label: str = "") -> TimedBasis:
     """The reduced lex basis of the elimination ideal ``<polys>`` intersected with Q[kept].
 
@@ -509,7 +526,7 @@ def _divides(m, n):
     return all(a <= b for a, b in zip(m, n))
 
 
-def basis_properties(polys, gens, order: str = "lex") -> dict:
+def basis_properties(polys, gens, order: str = "lex", redundancy: bool = True) -> dict:
     """Whether ``polys`` is a Groebner basis, a minimal one, a reduced one; which elements are redundant.
 
     Returns
@@ -522,7 +539,7 @@ def basis_properties(polys, gens, order: str = "lex") -> dict:
         (as expressions) and ``redundant``: ``{index: Certificate}`` for every
         element that lies in the ideal of the others, the certificate dividing
         it by the others as given (or, if that leaves a remainder, by their
-        reduced basis).
+        reduced basis).  ``redundancy=False`` skips that search (faster).
 
     Examples
     --------
@@ -541,7 +558,7 @@ def basis_properties(polys, gens, order: str = "lex") -> dict:
     tail_ok = all(not _divides(lms[j], m) for i, p in enumerate(polys) for m in sp.Poly(p, *gens).monoms()
                   for j in range(len(polys)) if j != i)
     redundant = {}
-    for i, p in enumerate(polys):
+    for i, p in enumerate(polys if redundancy else []):
         others = polys[:i] + polys[i + 1:]
         if not others:
             continue

@@ -234,3 +234,12 @@ def test_validation():
         gb.fibre(DESIGN, dict(x=0, y=0, z=0, q1=1, q2=1, q3=0, q4=0))
     with pytest.raises(ValueError):
         gb.eliminate([a - b], [a], [a, b])
+
+
+def test_last_four_printed_polynomials_generate_the_ideal(orientations):
+    printed = paper.printed_self_motion_orientations()
+    last_four = printed[2:]
+    assert gb.groebner_timed(last_four, gb.KEPT).key() == frozenset(sp.expand(e) for e in orientations.exprs)
+    for p in printed[:2]:
+        cert = gb.lift_certificate(p, last_four, gb.KEPT)
+        assert cert is not None and cert.holds
