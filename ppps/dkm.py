@@ -215,5 +215,321 @@ def dkm_polynomial(design: Design) -> sp.Poly:
     return _dkm_poly(design)
 
 
-def direct_kinematics(design, actuated):  # placeholder replaced below
-    raise NotImplementedError
+
+# ---------------------------------------------------------------------------
+# Numeric part: the closed-form solver
+# ---------------------------------------------------------------------------
+#: Below this value (relative to the design's size) a, b and d count as zero.
+SELF_MOTION_TOLERANCE = 1e-10
+#: Largest accepted inverse-kinematics residual of a returned pose.
+ROUND_TRIP_TOLERANCE = 1e-9
+
+
+def validate_actuated(actuated) -> dict:
+    """Check six numeric actuated values and return them as ``{name: float}``.
+
+    Raises
+    ------
+    TypeError
+        If ``actuated`` is not a mapping or a value is not a real number.
+    ValueError
+        On missing or unknown keys, or non-finite values.
+
+    Examples
+    --------
+    >>> validate_actuated(dict(rho1y=0, rho1z=0, rho2y=0, rho2z=0, rho3y=0, rho3z=1))["rho3z"]
+    1.0
+    >>> validate_actuated(dict(rho1y=0))
+    Traceback (most recent call last):
+    ...
+    ValueError: actuated values need exactly the keys rho1y, rho1z, rho2y, rho2z, rho3y, rho3z; missing: rho1z, rho2y, rho2z, rho3y, rho3z
+    """
+    if not hasattr(actuated, "keys"):
+        raise TypeError(f"actuated values are a dict with keys {', '.join(ACTUATED_NAMES)}; "
+                        f"got {type(actuated).__name__}")
+    given = {str(k): v for k, v in actuated.items()}
+    missing = [k for k in ACTUATED_NAMES if k not in given]
+    unknown = [k for k in given if k not in ACTUATED_NAMES]
+    if missing or unknown:
+        raise ValueError("actuated values need exactly the keys " + ", ".join(ACTUATED_NAMES)
+                         + (f"; missing: {', '.join(missing)}" if missing else "")
+                         + (f"; unknown: {', '.join(unknown)}" if unknown else ""))
+    out = {}
+    for k in ACTUATED_NAMES:
+        v = given[k]
+        if isinstance(v, bool) or not isinstance(v, (numbers.Real, sp.Basic, np.floating, np.integer)):
+            raise TypeError(f"actuated[{k!r}] must be a real number, got {v!r}")
+        try:
+            f = float(v)
+        except TypeError:
+            raise TypeError(f"actuated[{k!r}] must be a real number, got {v!r}") from None
+        if not math.isfinite(f):
+            raise ValueError(f"actuated[{k!r}] must be finite, got {v!r}")
+        out[k] = f
+    return out
+
+
+@functools.lru_cache(maxsize=None)
+def _numeric_design(design):
+    """Float data of a design: V_i (3 x 3), leg angles, normals n_i, lambda, pseudo-inverses."""
+    V = np.array([[float(c) for c in v] for v in platform_points(design)])
+    theta = np.array([float(t) for t in design.leg_angles])
+    n = np.stack([-np.sin(theta), np.cos(theta)], axis=1)           # leg y axes in the plane
+    def cross(u, v):
+        return u[0] * v[1] - u[1] * v[0]
+    lam = np.array([cross(n[1], n[2]), cross(n[2], n[0]), cross(n[0], n[1])])
+    M = np.column_stack([V[:, 0], V[:, 1], np.ones(3)])               # heights: R31 Vx + R32 Vy + z
+    return {"V": V, "theta": theta, "n": n, "lam": lam, "Minv": np.linalg.inv(M), "Npinv": np.linalg.pinv(n),
+            "scale": float(design.edge)}
+
+
+def _minimal_rotation(a, b):
+    """Rotation taking unit vectors a to b (Rodrigues), batched on the last axis; needs a.b > -1."""
+    v = np.cross(a, b)
+    c = np.sum(a * b, axis=-1)[..., None, None]
+    K = np.zeros(v.shape[:-1] + (3, 3))
+    K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -v[..., 2], v[..., 1], -v[..., 0]
+    K[..., 1, 0], K[..., 2, 0], K[..., 2, 1] = v[..., 2], -v[..., 1], v[..., 0]
+    return np.eye(3) + K + K @ K / (1 + c)
+
+
+def _tilt_rotations(r3, sign):
+    """A rotation R0 whose third row is r3 (batched), built without a singularity on its branch.
+
+    ``sign`` +1 for R33 >= 0, -1 for R33 <= 0 (then R0 = diag(1, -1, -1) times the
+    minimal rotation taking r3 to -e3).
+    """
+    e3 = np.zeros_like(r3)
+    e3[..., 2] = 1.0
+    if sign > 0:
+        return _minimal_rotation(r3, e3)
+    return np.diag([1.0, -1.0, -1.0]) @ _minimal_rotation(r3, -e3)
+
+
+def tilt_equation_coefficients(design: Design, actuated: dict):
+    """The DKM reduced to ``a cos(phi) + b sin(phi) = d`` on each tilt branch (vectorized).
+
+    Parameters
+    ----------
+    design : Design
+    actuated : dict
+        ``rho1y..rho3z``: floats or NumPy arrays of one broadcastable shape.
+
+    Returns
+    -------
+    dict
+        ``z``, ``r3`` (third row of R, shape (..., 2, 3): branch R33 >= 0 then R33 <= 0),
+        ``R0`` (..., 2, 3, 3), ``alpha``, ``beta`` (..., 2, 3), ``a``, ``b`` (..., 2),
+        ``d`` (...), ``tilt_ok`` (...: the heights admit a real tilt).  R = Rz(phi) R0.
+
+    Notes
+    -----
+    The z components of C_i = R V_i + P are linear in (R31, R32, z); with the
+    horizontal components, leg i gives ``alpha_i cos(phi) + beta_i sin(phi) + n_i . (x, y) = rho_iy``.
+    The three normals n_i satisfy sum lambda_i n_i = 0, so (x, y) drops out of
+    sum lambda_i (equation i), which leaves a cos(phi) + b sin(phi) = d.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> zero = dict.fromkeys(ACTUATED_NAMES, 0.0)
+    >>> t = tilt_equation_coefficients(paper_design(), zero)
+    >>> np.round(t["a"], 12) + 0.0, np.round(t["b"], 12) + 0.0, float(t["d"])
+    (array([0., 0.]), array([1.5, 0. ]), 0.0)
+    """
+    _check_design(design)
+    nd = _numeric_design(design)
+    arrs = np.broadcast_arrays(*(np.asarray(actuated[k], dtype=float) for k in ACTUATED_NAMES))
+    ry = np.stack([arrs[0], arrs[2], arrs[4]], axis=-1)
+    rz = np.stack([arrs[1], arrs[3], arrs[5]], axis=-1)
+    sol = rz @ nd["Minv"].T                       # (..., 3): R31, R32, z
+    r31, r32, z = sol[..., 0], sol[..., 1], sol[..., 2]
+    horiz2 = r31**2 + r32**2
+    tilt_ok = horiz2 <= 1 + 1e-12
+    r33 = np.sqrt(np.clip(1 - horiz2, 0, None))
+    r3 = np.stack([np.stack([r31, r32, r33], -1), np.stack([r31, r32, -r33], -1)], axis=-2)
+    r3 = r3 / np.linalg.norm(r3, axis=-1, keepdims=True)
+    R0 = np.stack([_tilt_rotations(r3[..., 0, :], +1), _tilt_rotations(r3[..., 1, :], -1)], axis=-3)
+    w = np.einsum("...bij,kj->...bki", R0, nd["V"])[..., :2]     # (..., 2, 3, 2): (R0 V_k)_xy
+    Jw = np.stack([-w[..., 1], w[..., 0]], axis=-1)
+    alpha = np.einsum("...bki,ki->...bk", w, nd["n"])
+    beta = np.einsum("...bki,ki->...bk", Jw, nd["n"])
+    a = alpha @ nd["lam"]
+    b = beta @ nd["lam"]
+    d = ry @ nd["lam"]
+    return {"z": z, "r3": r3, "R0": R0, "alpha": alpha, "beta": beta, "a": a, "b": b, "d": d,
+            "tilt_ok": tilt_ok, "rho_y": ry}
+
+
+def count_real_solutions(design: Design, actuated: dict, tol: float = SELF_MOTION_TOLERANCE):
+    """Number of real assembly modes, vectorized over arrays of actuated values.
+
+    No loop over the points: the closed form of :func:`tilt_equation_coefficients`
+    is evaluated on whole arrays.  A self-motion counts as -1.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> zero = dict.fromkeys(ACTUATED_NAMES, 0.0)
+    >>> int(count_real_solutions(paper_design(), zero))
+    -1
+    >>> grid = dict(zero, rho1y=np.array([-2.0, 0.0, 0.5]))
+    >>> count_real_solutions(paper_design(), grid)
+    array([ 0, -1,  2])
+    """
+    t = tilt_equation_coefficients(design, actuated)
+    scale = _numeric_design(design)["scale"]
+    a, b, d = t["a"], t["b"], t["d"][..., None]
+    r = np.hypot(a, b)
+    tiny = tol * scale
+    degenerate = r < tiny
+    per_branch = np.where(degenerate, np.where(np.abs(d) < tiny, -1, 0),
+                          np.where(np.abs(d) > r + tiny, 0, np.where(np.abs(np.abs(d) - r) <= tiny, 1, 2)))
+    # vertical platform: both branches are the same rotation
+    same = np.abs(t["r3"][..., 0, 2]) < 1e-12
+    total = np.where(same, per_branch[..., 0], per_branch[..., 0] + per_branch[..., 1])
+    total = np.where((per_branch == -1).any(axis=-1), -1, total)
+    return np.where(t["tilt_ok"], total, 0).astype(int)
+
+
+def _rz(phi):
+    c, s = np.cos(phi), np.sin(phi)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def _pose_from(R, position):
+    q = quaternion_from_matrix(R)
+    return {"x": float(position[0]), "y": float(position[1]), "z": float(position[2]),
+            "q1": float(q[0]), "q2": float(q[1]), "q3": float(q[2]), "q4": float(q[3])}
+
+
+@dataclass
+class SelfMotionFamily:
+    """A one-parameter family of assembly modes: R = Rz(phi) R0, phi in [0, 2 pi).
+
+    Attributes
+    ----------
+    R0 : ndarray (3, 3)
+        The orientation at phi = 0.
+    branch : str
+        ``"R33 >= 0"`` or ``"R33 <= 0"`` (the latter contains the flipped platform).
+    """
+
+    design: Design
+    R0: np.ndarray
+    branch: str
+    _alpha: np.ndarray = field(repr=False)
+    _beta: np.ndarray = field(repr=False)
+    _rho_y: np.ndarray = field(repr=False)
+    _z: float = field(repr=False)
+
+    def pose(self, phi: float) -> dict:
+        """The family's pose at angle phi (a rotation by phi about the world z axis)."""
+        nd = _numeric_design(self.design)
+        c, s = math.cos(phi), math.sin(phi)
+        xy = nd["Npinv"] @ (self._rho_y - c * self._alpha - s * self._beta)
+        return _pose_from(_rz(phi) @ self.R0, (xy[0], xy[1], self._z))
+
+    def poses(self, n: int = 12) -> list:
+        """n poses evenly spaced in phi."""
+        return [self.pose(2 * math.pi * k / n) for k in range(n)]
+
+
+@dataclass
+class DKMSolution:
+    """Result of :func:`direct_kinematics`.
+
+    Attributes
+    ----------
+    poses : list of dict
+        Isolated real assembly modes (q1 >= 0), each with keys x, y, z, q1..q4.
+    positive_dimensional : bool
+        True when the inputs lie on a self-motion.
+    families : list of SelfMotionFamily
+        The one-parameter families (empty unless ``positive_dimensional``).
+    joints : list of dict
+        For each pose, the nine joint values from inverse kinematics.
+    """
+
+    poses: list
+    positive_dimensional: bool
+    families: list
+    joints: list
+
+    def __len__(self):
+        return len(self.poses)
+
+
+def _same_pose(p, q, tol=1e-9):
+    return all(abs(p[k] - q[k]) < tol for k in p)
+
+
+def direct_kinematics(design: Design, actuated: dict, tol: float = SELF_MOTION_TOLERANCE) -> DKMSolution:
+    """All real assembly modes for six numeric actuated values (paper, section 2.2).
+
+    Closed form (see :func:`tilt_equation_coefficients`): the heights give the
+    platform's tilt up to the sign of R33, and on each branch the rotation
+    about z solves a cos(phi) + b sin(phi) = d.  Inputs whose leading DKM
+    coefficient vanishes (equal heights) are ordinary here.  When a = b = d = 0
+    on a branch, that branch is a self-motion family.
+
+    Parameters
+    ----------
+    design : Design
+    actuated : dict
+        ``{rho1y, rho1z, rho2y, rho2z, rho3y, rho3z}`` as numbers.
+    tol : float
+        Threshold under which a, b and d count as zero.
+
+    Returns
+    -------
+    DKMSolution
+        Every pose reproduces the inputs through inverse kinematics to 1e-9;
+        ``poses`` is empty (no exception) when no real assembly exists.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> zero = dict.fromkeys(ACTUATED_NAMES, 0.0)
+    >>> sol = direct_kinematics(paper_design(), zero)
+    >>> sol.positive_dimensional, len(sol.poses), len(sol.families)
+    (True, 2, 1)
+    >>> len(direct_kinematics(paper_design(), dict(zero, rho3z=5.0)).poses)
+    0
+    """
+    _check_design(design)
+    act = validate_actuated(actuated)
+    if not isinstance(tol, numbers.Real) or not tol > 0:
+        raise ValueError(f"tol must be a positive number, got {tol!r}")
+    t = tilt_equation_coefficients(design, act)
+    nd = _numeric_design(design)
+    if not bool(t["tilt_ok"]):
+        return DKMSolution([], False, [], [])
+    tiny = tol * nd["scale"]
+    poses, families = [], []
+    for k, name in enumerate(("R33 >= 0", "R33 <= 0")):
+        a, b, d = float(t["a"][k]), float(t["b"][k]), float(t["d"])
+        alpha, beta, R0 = t["alpha"][k], t["beta"][k], t["R0"][k]
+        r = math.hypot(a, b)
+        if r < tiny:
+            if abs(d) < tiny:
+                families.append(SelfMotionFamily(design, R0, name, alpha, beta, t["rho_y"], float(t["z"])))
+            continue
+        if abs(d) > r + tiny:
+            continue
+        base = math.atan2(b, a)
+        half = math.acos(max(-1.0, min(1.0, d / r)))
+        for phi in {base + half, base - half} if half > 0 else {base}:
+            c, s = math.cos(phi), math.sin(phi)
+            xy = nd["Npinv"] @ (t["rho_y"] - c * alpha - s * beta)
+            pose = _pose_from(_rz(phi) @ R0, (xy[0], xy[1], float(t["z"])))
+            if not any(_same_pose(pose, p) for p in poses):
+                poses.append(pose)
+    joints = []
+    for p in poses:
+        ik = inverse_kinematics(design, p)
+        err = max(abs(ik[k] - act[k]) for k in ACTUATED_NAMES)
+        if err > ROUND_TRIP_TOLERANCE * max(1.0, max(abs(v) for v in act.values())):
+            raise ArithmeticError(f"a DKM solution misses the inputs by {err:.3g}")
+        joints.append(ik)
+    return DKMSolution(poses, bool(families), families, joints)
