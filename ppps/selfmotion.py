@@ -167,3 +167,245 @@ def self_motion_conditions(design: Design) -> list:
     [rho1y + rho2y + rho3y, rho1z - rho2z, rho2z - rho3z]
     """
     return list(self_motion_locus(design).conditions)
+
+
+# ---------------------------------------------------------------------------
+# The complete solution set at exact actuated values (Groebner splitting)
+# ---------------------------------------------------------------------------
+_S3 = sp.Symbol("s_sqrt3", positive=True)
+
+
+def _to_s(expr):
+    return sp.expand(sp.expand(expr).subs(sp.sqrt(3), _S3))
+
+
+def _from_s(expr):
+    return sp.expand(expr.subs(_S3, sp.sqrt(3)))
+
+
+def solution_components(design: Design, actuated: dict) -> list:
+    """Split the DKM solution set at exact actuated values into irreducible pieces.
+
+    The six constraint equations (paper, Eqs. (12)-(17)) with the given
+    actuated values, plus the unit-norm relation, are brought to a lex
+    Groebner basis (sqrt(3) as a variable s with s^2 = 3); whenever a basis
+    element factors, the set splits along the factors and each piece is
+    treated again.  Pieces contained in another piece are dropped.
+
+    Parameters
+    ----------
+    actuated : dict
+        Exact values (SymPy numbers or integers) for rho1y..rho3z.
+
+    Returns
+    -------
+    list of dict
+        One per piece: ``basis`` (Groebner basis, sqrt(3) restored),
+        ``dimension`` (0 for isolated points, else the number of free
+        parameters), ``points`` (the real points of a 0-dimensional piece as
+        pose dicts, with q1 >= 0 after identifying q and -q).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> home = dict.fromkeys(("rho1y", "rho1z", "rho2y", "rho2z", "rho3y", "rho3z"), 0)
+    >>> sorted(c["dimension"] for c in solution_components(paper_design(), home))
+    [0, 0, 1]
+    """
+    from .algebra import unit_norm
+    from .kinematics import constraint_equations
+    if not isinstance(design, Design):
+        raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
+    subs = {S.by_name(str(k)) if not isinstance(k, sp.Symbol) else k: sp.nsimplify(v) for k, v in actuated.items()}
+    if set(subs) != set(S.actuated):
+        raise ValueError("actuated must give exactly rho1y, rho1z, rho2y, rho2z, rho3y, rho3z")
+    polys = [_to_s(e.subs(subs)) for e in constraint_equations(design)] + [unit_norm(), _S3**2 - 3]
+    gens = (S.x, S.y, S.z, S.q4, S.q1, S.q2, S.q3, _S3)
+    pieces = _split(polys, gens, depth=0)
+    # drop pieces contained in others (every generator of the bigger ideal reduces to 0 in the smaller one)
+    kept = []
+    for i, g in enumerate(pieces):
+        contained = any(j != i and (h.exprs != g.exprs) and all(g.contains(p) for p in h.exprs)
+                        for j, h in enumerate(pieces))
+        if not contained and all(g.exprs != k.exprs for k in kept):
+            kept.append(g)
+    out = []
+    for g in kept:
+        basis = [_from_s(p) for p in g.exprs if p != _S3**2 - 3]
+        dim = _dimension(g, gens)
+        points = []
+        if dim == 0:
+            for sol in sp.solve(basis, list(S.pose), dict=True):
+                if all(sp.im(v) == 0 for v in sol.values()):
+                    pt = {str(k): sp.nsimplify(sol[k]) for k in S.pose}
+                    if pt["q1"] < 0 or (pt["q1"] == 0 and [pt[k] for k in ("q2", "q3", "q4") if pt[k] != 0][0] < 0):
+                        pt = dict(pt, **{k: -pt[k] for k in ("q1", "q2", "q3", "q4")})
+                    if pt not in points:
+                        points.append(pt)
+        if dim == 0 and points and all(any(pt in c["points"] for c in out) for pt in points):
+            continue  # the same orientations as a piece already listed (q and -q)
+        out.append({"basis": basis, "dimension": dim, "points": points})
+    return out
+
+
+def _split(polys, gens, depth):
+    G = sp.groebner(polys, *gens, order="lex")
+    if list(G.exprs) == [1]:
+        return []
+    if depth < 8:
+        for p in G.exprs:
+            _, factors = sp.factor_list(p, *gens)
+            factors = [(f, m) for f, m in factors if f.free_symbols]
+            if len(factors) > 1 or (factors and factors[0][1] > 1):
+                out = []
+                for f, _ in factors:
+                    out.extend(_split(list(G.exprs) + [f], gens, depth + 1))
+                return out
+    return [G]
+
+
+def _dimension(G, gens):
+    """Krull dimension of a lex Groebner basis's ideal: free variables of its leading monomials (max independent set)."""
+    import itertools
+    leads = [sp.Poly(p, *gens).monoms(order="lex")[0] for p in G.exprs]
+    n = len(gens)
+    for size in range(n, -1, -1):
+        for subset in itertools.combinations(range(n), size):
+            # subset independent if no leading monomial lives only in the subset's variables
+            if all(any(m[k] > 0 for k in range(n) if k not in subset) for m in leads):
+                return size
+    return 0
+
+
+# ---------------------------------------------------------------------------
+# The Cardanic family, symbolically
+# ---------------------------------------------------------------------------
+#: cos and sin of the half angle t of the family (the platform turns by 2 t about z).
+c_t, s_t = sp.symbols("c_t s_t", real=True)
+#: The common height of the three legs on the self-motion locus.
+h = sp.Symbol("h", real=True)
+
+
+def _circle_reduce(expr):
+    """Remainder modulo c_t^2 + s_t^2 - 1 (zero iff the expression vanishes for every angle t)."""
+    expr = sp.expand(expr)
+    if expr == 0:
+        return sp.Integer(0)
+    gens = [s_t, c_t] + sorted(expr.free_symbols - {c_t, s_t}, key=str)
+    return sp.expand(sp.reduced(expr, [c_t**2 + s_t**2 - 1], *gens, order="lex")[1])
+
+
+def locus_values() -> dict:
+    """A generic point of the self-motion locus: rho3y = -rho1y - rho2y, all heights h."""
+    return {S.rho3y: -S.rho1y - S.rho2y, S.rho1z: h, S.rho2z: h, S.rho3z: h}
+
+
+@functools.lru_cache(maxsize=None)
+def _cardanic(design: Design):
+    from .kinematics import constraint_equations
+    eqs = [sp.expand(e.subs(locus_values())) for e in constraint_equations(design)]
+    candidates = [
+        ("flipped", {S.q1: 0, S.q4: 0, S.q2: c_t, S.q3: s_t}),
+        ("upright", {S.q2: 0, S.q3: 0, S.q1: c_t, S.q4: s_t}),
+    ]
+    for name, orient in candidates:
+        e = [sp.expand(x.subs(orient)) for x in eqs]
+        sol = sp.solve(e[:3], [S.x, S.y, S.z], dict=True)
+        if len(sol) != 1:
+            continue
+        sol = {k: sp.expand(v) for k, v in sol[0].items()}
+        if all(_circle_reduce(x.subs(sol)) == 0 for x in e):
+            pose = {str(k): v for k, v in orient.items()}
+            pose.update({str(k): v for k, v in sol.items()})
+            return name, {k: pose[k] for k in (str(s) for s in S.pose)}
+    raise ValueError("no one-parameter family of horizontal platforms was found on the self-motion locus")
+
+
+def cardanic_family(design: Design) -> tuple:
+    """The self-motion as an explicit family of poses (paper, §2.2, the Cardanic motion; Figure 2).
+
+    On the locus rho1y + rho2y + rho3y = 0, rho1z = rho2z = rho3z = h, the
+    constraint equations are solved for the position with a horizontal
+    orientation of the form q = (0, c_t, s_t, 0) (flipped platform; tried first) or
+    (c_t, 0, 0, s_t) (upright), where c_t = cos t, s_t = sin t.  The family is kept
+    only if all six equations then hold identically modulo c_t^2 + s_t^2 = 1.
+
+    Returns
+    -------
+    (str, dict)
+        ``"flipped"`` or ``"upright"``, and the pose {x, y, z, q1..q4} as
+        expressions in c_t, s_t, rho1y, rho2y and h.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> kind, pose = cardanic_family(paper_design())
+    >>> kind, pose["q1"], pose["q2"], pose["z"]
+    ('flipped', 0, c_t, h)
+    """
+    if not isinstance(design, Design):
+        raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
+    kind, pose = _cardanic(design)
+    return kind, dict(pose)
+
+
+def family_residuals(design: Design) -> list:
+    """The six constraint equations on the family, reduced modulo c_t^2 + s_t^2 - 1 (all zero)."""
+    from .kinematics import constraint_equations
+    _, pose = cardanic_family(design)
+    subs = {S.by_name(k): v for k, v in pose.items()}
+    return [_circle_reduce(e.subs(locus_values()).subs(subs)) for e in constraint_equations(design)]
+
+
+def cardanic_geometry(design: Design) -> dict:
+    """The Cardanic motion's geometry, derived from :func:`cardanic_family`.
+
+    Returns
+    -------
+    dict of SymPy objects (plan view, world frame; c_t, s_t as in the family)
+        ``common_point`` O: where the three passive axes meet;
+        ``centre``: the platform's centroid G;
+        ``centre_radius2``: |G - O|^2 reduced (a constant: G moves on a circle about O);
+        ``vertices``: C_1, C_2, C_3 along the motion;
+        ``axis_offsets``: n_i . (C_i - O), reduced (zero: each C_i stays on the line through O
+        along leg i's passive axis);
+        ``passive``: rho_1x, rho_2x, rho_3x along the motion;
+        ``instant_centre`` I: the instantaneous centre of rotation (normals to the three axes at C_i meet there);
+        ``fixed_centrode_radius2``: |I - O|^2 reduced (constant: fixed centrode);
+        ``moving_centrode_radius2``: |R^T (I - P) - Vbar|^2 reduced (constant: the moving centrode is
+        the platform's circumcircle, which rolls inside the fixed one);
+        ``circumradius2``: the squared circumradius of the platform, edge^2 / 3.
+    """
+    from .geometry import leg_frame, platform_points, rotation_matrix, vertices
+    kind, pose = cardanic_family(design)
+    subs = {S.by_name(k): v for k, v in pose.items()}
+    loc = locus_values()
+    C = [sp.Matrix([sp.expand(c.subs(subs)) for c in p]) for p in vertices(design)]
+    u = [leg_frame(design, i)[:, 0] for i in (1, 2, 3)]
+    n = [leg_frame(design, i)[:, 1] for i in (1, 2, 3)]
+    rho_y = [S.rho1y, S.rho2y, loc[S.rho3y]]
+    O = sp.Matrix(sp.symbols("O_x O_y"))
+    sol = sp.solve([n[0][0] * O[0] + n[0][1] * O[1] - rho_y[0], n[1][0] * O[0] + n[1][1] * O[1] - rho_y[1]],
+                   list(O), dict=True)[0]
+    O = sp.Matrix([sp.expand(sol[O[0]]), sp.expand(sol[O[1]]), h])
+    Vbar = sum(platform_points(design), sp.zeros(3, 1)) / 3
+    R = rotation_matrix([subs[q] for q in S.quaternion])
+    P = sp.Matrix([subs[S.x], subs[S.y], subs[S.z]])
+    G = (R * Vbar + P).applyfunc(sp.expand)
+    # instantaneous centre: (I - C_i) . u_i = 0 for legs 1 and 2 (in the plane z = h)
+    Ix, Iy = sp.symbols("I_x I_y")
+    eqI = [(sp.Matrix([Ix, Iy, h]) - C[i]).dot(u[i]) for i in (0, 1)]
+    solI = sp.solve(eqI, [Ix, Iy], dict=True)[0]
+    I = sp.Matrix([_circle_reduce(solI[Ix]), _circle_reduce(solI[Iy]), h])
+    Im = (R.T * (I - P)).applyfunc(_circle_reduce)
+    def d2(a, b):
+        return _circle_reduce(sum(((a[k] - b[k]) ** 2 for k in range(3)), sp.Integer(0)))
+    return {
+        "kind": kind, "common_point": O, "centre": G, "centre_radius2": d2(G, O),
+        "vertices": C, "axis_offsets": [_circle_reduce(n[i].dot(C[i] - O)) for i in range(3)],
+        "third_normal_check": _circle_reduce((I - C[2]).dot(u[2])),
+        "passive": [_circle_reduce(u[i].dot(C[i])) for i in range(3)],
+        "instant_centre": I, "fixed_centrode_radius2": d2(I, O),
+        "instant_centre_moving": Im, "moving_centrode_radius2": d2(Im, Vbar),
+        "circumradius2": sp.nsimplify(design.edge**2 / 3),
+    }
