@@ -533,3 +533,93 @@ def direct_kinematics(design: Design, actuated: dict, tol: float = SELF_MOTION_T
             raise ArithmeticError(f"a DKM solution misses the inputs by {err:.3g}")
         joints.append(ik)
     return DKMSolution(poses, bool(families), families, joints)
+
+
+# ---------------------------------------------------------------------------
+# What a numerical solver sees near the self-motion
+# ---------------------------------------------------------------------------
+def _rotvec_matrix(w):
+    th = float(np.linalg.norm(w))
+    if th == 0:
+        return np.eye(3)
+    k = np.asarray(w, dtype=float) / th
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + math.sin(th) * K + (1 - math.cos(th)) * K @ K
+
+
+def actuated_jacobian(design: Design, pose: dict, step: float = 1e-6) -> np.ndarray:
+    """d(actuated joints) / d(x, y, z, w) at a pose, w a small rotation vector (central differences).
+
+    A 6 x 6 matrix; it is singular exactly at the parallel singularities, where
+    a self-motion can start.  Its condition number measures how sensitive the
+    DKM solution is to the inputs.
+
+    Examples
+    --------
+    >>> from ppps import paper_design, home_pose
+    >>> J = actuated_jacobian(paper_design(), {k: float(v) for k, v in home_pose(paper_design()).items()})
+    >>> J.shape, bool(np.linalg.cond(J) < 1e3)
+    ((6, 6), True)
+    """
+    _check_design(design)
+    R = rotation_matrix([pose[k] for k in ("q1", "q2", "q3", "q4")])
+    P = np.array([pose["x"], pose["y"], pose["z"]], dtype=float)
+
+    def act(delta):
+        Rn = _rotvec_matrix(delta[3:]) @ R
+        ik = inverse_kinematics(design, _pose_from(Rn, P + delta[:3]))
+        return np.array([ik[k] for k in ACTUATED_NAMES])
+
+    J = np.empty((6, 6))
+    for j in range(6):
+        e = np.zeros(6)
+        e[j] = step
+        J[:, j] = (act(e) - act(-e)) / (2 * step)
+    return J
+
+
+@functools.lru_cache(maxsize=None)
+def _coefficient_functions(design):
+    return sp.lambdify(S.actuated, dkm_polynomial(design).all_coeffs(), "numpy")
+
+
+def dkm_polynomial_coefficients(design: Design, actuated: dict) -> np.ndarray:
+    """Numeric coefficients (highest degree first) of the DKM polynomial at actuated values (vectorized)."""
+    _check_design(design)
+    arrs = np.broadcast_arrays(*(np.asarray(actuated[k], dtype=float) for k in ACTUATED_NAMES))
+    return np.stack([np.broadcast_to(np.asarray(c, dtype=float), arrs[0].shape)
+                     for c in _coefficient_functions(design)(*arrs)], axis=-1)
+
+
+def perturbation_study(design: Design, base: dict, direction: dict, eps_values) -> list:
+    """Solve the DKM at base + eps * direction for each eps (paper, §3, last paragraph).
+
+    For each eps: the number of real assembly modes (closed form), the
+    condition number of :func:`actuated_jacobian` at each of them, the
+    numeric coefficients of the DKM polynomial and its roots as
+    ``numpy.roots`` finds them.
+
+    Returns
+    -------
+    list of dict
+        Keys ``eps``, ``count``, ``positive_dimensional``, ``poses``, ``conditions`` (condition numbers),
+        ``coefficients``, ``roots`` (all complex roots of the polynomial after dropping
+        leading zeros), ``rho1x`` (passive joint rho_1x of each real mode).
+    """
+    _check_design(design)
+    base = validate_actuated(base)
+    if not hasattr(direction, "keys") or any(str(k) not in ACTUATED_NAMES for k in direction):
+        raise ValueError(f"direction must be a dict with keys among {', '.join(ACTUATED_NAMES)}")
+    out = []
+    for eps in eps_values:
+        eps = float(eps)
+        act = {k: base[k] + eps * float(direction.get(k, 0.0)) for k in ACTUATED_NAMES}
+        sol = direct_kinematics(design, act)
+        coeffs = dkm_polynomial_coefficients(design, act)
+        nz = np.flatnonzero(coeffs != 0)
+        roots = np.roots(coeffs[nz[0]:]) if nz.size else np.array([])
+        out.append({"eps": eps, "count": len(sol.poses), "positive_dimensional": sol.positive_dimensional,
+                    "poses": sol.poses, "rho1x": [j["rho1x"] for j in sol.joints],
+                    "conditions": [float(np.linalg.cond(actuated_jacobian(design, p))) for p in sol.poses],
+                    "coefficients": coeffs, "roots": roots})
+    return out
