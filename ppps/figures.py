@@ -160,3 +160,189 @@ def robot_figure(design: Design, pose, *, title=None, elev=24, azim=-72):
         ax.set_title(title)
     fig.subplots_adjust(left=0.0, right=1.0, bottom=0.02, top=0.98)
     return fig
+
+
+# ---------------------------------------------------------------------------
+# Chapter 02: direct kinematics and the Cardanic self-motion
+# ---------------------------------------------------------------------------
+def _triangle(design: Design, pose):
+    p = validate_pose(pose)
+    R = rotation_matrix((p["q1"], p["q2"], p["q3"], p["q4"]))
+    P = np.array([p["x"], p["y"], p["z"]])
+    return np.array([R @ _np(V) + P for V in platform_points(design)])
+
+
+def _circle_xy(centre, radius, n=200):
+    t = np.linspace(0, 2 * np.pi, n)
+    return centre[0] + radius * np.cos(t), centre[1] + radius * np.sin(t)
+
+
+def _plan_view(ax, design, poses, axes_lines, circles, highlight=None, extra=None, reach=1.6):
+    """Plan view of postures on a 2-D axis (shared by Figure 2 and its animation)."""
+    for k, (point, direction) in enumerate(axes_lines, start=1):
+        seg = np.array([point - reach * direction, point + reach * direction])
+        ax.plot(seg[:, 0], seg[:, 1], color=COLORS["passive"], lw=1.2, ls="--",
+                label="passive joint axes" if k == 1 else None)
+    styles = {"centre path": dict(color=COLORS["accent"], lw=1.4),
+              "fixed centrode": dict(color=COLORS["base"], lw=1.0, ls=":"),
+              "rolling circle": dict(color=COLORS["actuated"], lw=1.4, ls="-.")}
+    for name, (centre, radius) in circles.items():
+        xs, ys = _circle_xy(centre, radius)
+        ax.plot(xs, ys, label=name, **styles.get(name, {}))
+    n = len(poses)
+    for j, pose in enumerate(poses):
+        C = _triangle(design, pose)
+        strong = highlight is None or j == highlight
+        ax.fill(C[:, 0], C[:, 1], facecolor=COLORS["platform_face"], alpha=0.5 if strong else 0.12,
+                edgecolor=COLORS["platform"], lw=2.0 if strong else 0.8,
+                label=("platform postures" if j == 0 and highlight is None else
+                       ("platform" if strong and highlight is not None else None)))
+        ax.plot(C[0, 0], C[0, 1], "o", ms=4 if strong else 2.5, color=COLORS["platform"])
+    if extra is not None:
+        C = _triangle(design, extra)
+        ax.fill(C[:, 0], C[:, 1], facecolor="none", edgecolor="black", lw=1.2, ls=(0, (4, 2)),
+                label="home pose of Figure 1 (isolated)")
+    ax.set_aspect("equal")
+    ax.set_xlabel("$x$")
+    ax.set_ylabel("$y$")
+
+
+def cardanic_figure(design: Design, poses, axes_lines, circles, *, home=None, elev=30, azim=-60):
+    """Figure 2 regenerated: postures of the Cardanic self-motion, plan view and 3-D.
+
+    Parameters
+    ----------
+    poses : list of pose dicts along the motion
+    axes_lines : list of (point, direction) arrays, the passive joint axes in the plane of motion
+    circles : dict name -> (centre (2,), radius): e.g. "centre path", "fixed centrode", "rolling circle"
+    home : pose dict, optional; drawn dashed in the plan view for comparison
+    """
+    fig = plt.figure(figsize=(7.0, 10.0))
+    gs = fig.add_gridspec(2, 1, height_ratios=[1.35, 1.0], hspace=0.42)
+    ax = fig.add_subplot(gs[0])
+    _plan_view(ax, design, poses, [(np.asarray(p, float), np.asarray(d, float)) for p, d in axes_lines],
+               circles, extra=home)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2, frameon=False)
+    ax.set_title("plan view")
+    ax3 = fig.add_subplot(gs[1], projection="3d")
+    A = np.array([_np(a) for a in base_points(design)])
+    ax3.plot(*np.vstack([A, A[:1]]).T, color=COLORS["base"], lw=1.0, ls=":")
+    ax3.scatter(*A.T, s=30, marker="^", color=COLORS["base"], depthshade=False)
+    for point, direction in axes_lines:
+        point, direction = np.asarray(point, float), np.asarray(direction, float)
+        seg = np.array([point - 1.6 * direction, point + 1.6 * direction])
+        ax3.plot(*seg.T, color=COLORS["passive"], lw=1.2, ls="--")
+    for j, pose in enumerate(poses):
+        draw_platform(ax3, design, pose, labels=False, alpha=0.35, linewidth=1.2)
+    for name, (centre, radius) in circles.items():
+        xs, ys = _circle_xy(centre, radius)
+        z0 = float(validate_pose(poses[0])["z"])
+        ax3.plot(xs, ys, np.full_like(xs, z0), lw=1.0,
+                 color={"centre path": COLORS["accent"], "rolling circle": COLORS["actuated"]}.get(name, COLORS["base"]))
+    r = float(design.base_radius) * 1.05
+    ax3.set_xlim(-r, r)
+    ax3.set_ylim(-r, r)
+    ax3.set_zlim(-0.5, 0.5)
+    ax3.set_zticks([-0.5, 0, 0.5])
+    ax3.set_box_aspect((1, 1, 0.3))
+    ax3.set_xlabel("$x$")
+    ax3.set_ylabel("$y$")
+    ax3.set_zlabel("$z$")
+    ax3.view_init(elev=elev, azim=azim)
+    ax3.set_title("3-D view, with the leg origins $A_1, A_2, A_3$")
+    fig.subplots_adjust(left=0.1, right=0.95, top=0.97, bottom=0.01)
+    return fig
+
+
+def cardanic_animation(design: Design, poses, axes_lines, circles_per_frame, *, dpi=60):
+    """An animation (plan view) of the Cardanic self-motion, one frame per pose.
+
+    ``circles_per_frame`` is a list (one per pose) of dicts as in :func:`cardanic_figure`
+    (the rolling circle moves with the platform).  Returns a
+    ``matplotlib.animation.FuncAnimation``; call ``.to_jshtml()`` for a page that
+    plays offline.
+    """
+    from matplotlib.animation import FuncAnimation
+    fig, ax = plt.subplots(figsize=(4.2, 4.2), dpi=dpi)
+    lines = [(np.asarray(p, float), np.asarray(d, float)) for p, d in axes_lines]
+    everything = np.array([_triangle(design, p)[:, :2] for p in poses]).reshape(-1, 2)
+    lo, hi = everything.min(axis=0) - 0.5, everything.max(axis=0) + 0.5
+
+    def frame(j):
+        ax.clear()
+        _plan_view(ax, design, [poses[j]], lines, circles_per_frame[j], highlight=0)
+        ax.set_xlim(lo[0], hi[0])
+        ax.set_ylim(lo[1], hi[1])
+        ax.set_title(f"frame {j + 1}/{len(poses)}", fontsize=9)
+        return []
+
+    anim = FuncAnimation(fig, frame, frames=len(poses), interval=120, blit=False)
+    plt.close(fig)
+    return anim
+
+
+def solution_map_figure(panels):
+    """Maps of the number of real DKM solutions over 2-D slices of the actuated space.
+
+    Parameters
+    ----------
+    panels : list of dict
+        Each with ``u``, ``v`` (1-D grids), ``counts`` (2-D int array, shape (len(v), len(u)),
+        -1 = self-motion), ``xlabel``, ``ylabel``, ``title``, and ``locus``: a list of
+        (xs, ys) curves or single points where the slice meets the self-motion locus.
+    """
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+    values = [-1, 0, 1, 2, 3, 4]
+    cmap = ListedColormap(["#000000", "#f2f2f2", "#c6dbef", "#6baed6", "#fdae6b", "#2171b5"])
+    norm = BoundaryNorm([v - 0.5 for v in values] + [4.5], cmap.N)
+    fig, axs = plt.subplots(1, len(panels), figsize=(7.0, 3.9), squeeze=False)
+    for ax, p in zip(axs[0], panels):
+        u, v = np.asarray(p["u"]), np.asarray(p["v"])
+        im = ax.pcolormesh(u, v, p["counts"], cmap=cmap, norm=norm, shading="nearest", rasterized=True)
+        for k, (xs, ys) in enumerate(p["locus"]):
+            xs, ys = np.atleast_1d(xs), np.atleast_1d(ys)
+            style = dict(color=COLORS["accent"], lw=2.2) if xs.size > 1 else dict(color=COLORS["accent"],
+                                                                                   marker="*", ms=13, ls="none")
+            ax.plot(xs, ys, label="self-motion locus" if k == 0 else None, **style)
+        ax.set_xlabel(p["xlabel"])
+        ax.set_ylabel(p["ylabel"])
+        ax.set_title(p["title"], fontsize=10)
+        ax.legend(loc="lower left", fontsize=8, framealpha=0.9)
+    cb = fig.colorbar(im, ax=axs[0].tolist(), ticks=values, shrink=0.9)
+    cb.ax.set_yticklabels(["self-motion", "0", "1", "2", "3", "4"])
+    cb.set_label("real assembly modes")
+    return fig
+
+
+def perturbation_figure(studies):
+    """What a numerical solver sees near the self-motion, for several perturbation directions.
+
+    Parameters
+    ----------
+    studies : dict label -> list of records from :func:`ppps.dkm.perturbation_study`
+        (eps > 0 only).  Three panels: number of real modes, largest condition number
+        of the actuated Jacobian, and the real parts of the DKM polynomial's roots in rho_1x.
+    """
+    fig, axs = plt.subplots(3, 1, figsize=(7.0, 8.4), sharex=True)
+    markers = ["o", "s", "^", "D"]
+    for k, (label, recs) in enumerate(studies.items()):
+        eps = np.array([r["eps"] for r in recs])
+        m = markers[k % len(markers)]
+        axs[0].semilogx(eps, [r["count"] if not r["positive_dimensional"] else np.nan for r in recs],
+                        marker=m, ms=4, lw=1, label=label)
+        axs[1].loglog(eps, [max(r["conditions"]) if r["conditions"] else np.nan for r in recs], marker=m, ms=4,
+                      lw=1, label=label)
+        for j, r in enumerate(recs):
+            real = np.real(r["roots"][np.abs(np.imag(r["roots"])) < 1e-6 * (1 + np.abs(r["roots"]))])
+            axs[2].semilogx(np.full(real.shape, r["eps"]), real, ls="none", marker=m, ms=4,
+                            color=f"C{k}", label=label if j == 0 else None)
+    axs[0].set_ylabel("real assembly modes")
+    axs[0].set_yticks([0, 1, 2, 3, 4])
+    axs[1].set_ylabel("largest cond(J)")
+    axs[2].set_ylabel(r"real roots $\rho_{1x}$")
+    axs[2].set_xlabel(r"distance $\varepsilon$ from the self-motion conditions")
+    for ax in axs:
+        ax.grid(True, which="major", alpha=0.3)
+    axs[0].legend(fontsize=8, loc="best")
+    fig.tight_layout()
+    return fig

@@ -64,6 +64,10 @@ SPECIFICATIONS = {
     "design_name": (_text, "a short name for the design"),
     "seed": (_integer(0, 2**32 - 1), "an integer from 0 to 2**32 - 1"),
     "n_random": (_integer(1, 10_000), "an integer from 1 to 10000 (random test points)"),
+    # chapter 02-direct-kinematics
+    "map_resolution": (_integer(20, 1000), "an integer from 20 to 1000 (grid points per side of the solution map)"),
+    "n_postures": (_integer(2, 24), "an integer from 2 to 24 (postures drawn in Figure 2)"),
+    "animation_frames": (_integer(2, 120), "an integer from 2 to 120 (frames of the self-motion animation)"),
 }
 
 

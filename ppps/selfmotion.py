@@ -409,3 +409,97 @@ def cardanic_geometry(design: Design) -> dict:
         "instant_centre_moving": Im, "moving_centrode_radius2": d2(Im, Vbar),
         "circumradius2": sp.nsimplify(design.edge**2 / 3),
     }
+
+
+# ---------------------------------------------------------------------------
+# The Cardanic family, numerically (drawings and numeric checks)
+# ---------------------------------------------------------------------------
+def _family_of(design, actuated):
+    from .dkm import direct_kinematics
+    sol = direct_kinematics(design, actuated)
+    if not sol.families:
+        raise ValueError("these actuated values are not on a self-motion")
+    return sol.families[0]
+
+
+def _common_point(design, actuated):
+    import numpy as np
+    from .dkm import _numeric_design, validate_actuated
+    act = validate_actuated(actuated)
+    nd = _numeric_design(design)
+    ry = np.array([act["rho1y"], act["rho2y"], act["rho3y"]])
+    return nd["Npinv"] @ ry, nd
+
+
+def cardanic_numeric(design: Design, actuated: dict, phis) -> dict:
+    """Numeric Cardanic quantities along the self-motion at actuated values on the locus.
+
+    For each angle phi of the family (:class:`ppps.dkm.SelfMotionFamily`): the
+    vertices, the centroid G, the instantaneous centre I (from finite
+    differences of the family: the point of the moving plane with zero
+    velocity) and I in the moving frame.  Used to confirm numerically what
+    :func:`cardanic_geometry` proves symbolically.
+
+    Returns
+    -------
+    dict of NumPy arrays
+        ``O`` (2,), ``G`` (n, 2), ``C`` (n, 3, 3), ``I`` (n, 2), ``I_moving`` (n, 3), ``axis_offsets`` (n, 3),
+        ``poses`` (list), ``circumradius`` (float).
+    """
+    import numpy as np
+    from .geometry import platform_points, rotation_matrix
+    fam = _family_of(design, actuated)
+    O, nd = _common_point(design, actuated)
+    V = nd["V"]
+    Vbar = V.mean(axis=0)
+    out = {"O": O, "G": [], "C": [], "I": [], "I_moving": [], "axis_offsets": [], "poses": []}
+    step = 1e-6
+    for phi in phis:
+        pose = fam.pose(phi)
+        R = rotation_matrix([pose[k] for k in ("q1", "q2", "q3", "q4")])
+        P = np.array([pose["x"], pose["y"], pose["z"]])
+        C = (R @ V.T).T + P
+        # velocity field of the planar motion: v(X) = omega J (X - G) + vG
+        pa, pb = fam.pose(phi + step), fam.pose(phi - step)
+        Ra = rotation_matrix([pa[k] for k in ("q1", "q2", "q3", "q4")])
+        Rb = rotation_matrix([pb[k] for k in ("q1", "q2", "q3", "q4")])
+        Ga = Ra @ Vbar + np.array([pa["x"], pa["y"], pa["z"]])
+        Gb = Rb @ Vbar + np.array([pb["x"], pb["y"], pb["z"]])
+        vG = (Ga - Gb)[:2] / (2 * step)
+        W = (Ra - Rb) @ R.T / (2 * step)
+        omega = W[1, 0]
+        G = R @ Vbar + P
+        I = G[:2] + np.array([-vG[1], vG[0]]) / omega
+        out["G"].append(G[:2])
+        out["C"].append(C)
+        out["I"].append(I)
+        out["I_moving"].append(R.T @ (np.array([I[0], I[1], P[2]]) - P))
+        out["axis_offsets"].append([nd["n"][i] @ (C[i, :2] - O) for i in range(3)])
+        out["poses"].append(pose)
+    out = {k: (np.array(v) if k != "poses" and k != "O" else v) for k, v in out.items()}
+    out["circumradius"] = float(design.edge) / 3**0.5
+    out["Vbar"] = Vbar
+    return out
+
+
+def cardanic_drawing(design: Design, actuated: dict, n: int = 8) -> dict:
+    """Data for Figure 2 and its animation: n postures, the passive axes and the circles.
+
+    Returns
+    -------
+    dict
+        ``poses``, ``axes_lines`` [(point, direction)], ``circles`` (centre path, fixed centrode,
+        rolling circle at the first posture), ``circles_per_frame`` (the rolling circle follows the platform).
+    """
+    import numpy as np
+    if not isinstance(n, int) or n < 1:
+        raise ValueError(f"n must be a positive integer, got {n!r}")
+    phis = 2 * np.pi * np.arange(n) / n
+    num = cardanic_numeric(design, actuated, phis)
+    O, nd = _common_point(design, actuated)
+    u = np.stack([np.cos(nd["theta"]), np.sin(nd["theta"])], axis=1)
+    rc = num["circumradius"]
+    fixed = {"centre path": (O, rc), "fixed centrode": (O, 2 * rc)}
+    per_frame = [dict(fixed, **{"rolling circle": (num["G"][j], rc)}) for j in range(n)]
+    return {"poses": num["poses"], "axes_lines": [(O, u[i]) for i in range(3)],
+            "circles": per_frame[0], "circles_per_frame": per_frame, "numeric": num}
