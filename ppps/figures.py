@@ -263,7 +263,7 @@ def cardanic_animation(design: Design, poses, axes_lines, circles_per_frame, *, 
     plays offline.
     """
     from matplotlib.animation import FuncAnimation
-    fig, ax = plt.subplots(figsize=(4.2, 4.2), dpi=dpi)
+    fig, ax = plt.subplots(figsize=(3.6, 3.6), dpi=dpi)
     lines = [(np.asarray(p, float), np.asarray(d, float)) for p, d in axes_lines]
     everything = np.array([_triangle(design, p)[:, :2] for p in poses]).reshape(-1, 2)
     lo, hi = everything.min(axis=0) - 0.5, everything.max(axis=0) + 0.5
@@ -276,6 +276,7 @@ def cardanic_animation(design: Design, poses, axes_lines, circles_per_frame, *, 
         ax.set_title(f"frame {j + 1}/{len(poses)}", fontsize=9)
         return []
 
+    fig.subplots_adjust(left=0.2, bottom=0.16, right=0.97, top=0.9)
     anim = FuncAnimation(fig, frame, frames=len(poses), interval=120, blit=False)
     plt.close(fig)
     return anim
@@ -295,9 +296,11 @@ def solution_map_figure(panels):
     values = [-1, 0, 1, 2, 3, 4]
     cmap = ListedColormap(["#000000", "#f2f2f2", "#c6dbef", "#6baed6", "#fdae6b", "#2171b5"])
     norm = BoundaryNorm([v - 0.5 for v in values] + [4.5], cmap.N)
-    fig, axs = plt.subplots(1, len(panels), figsize=(7.0, 3.9), squeeze=False)
+    fig, axs = plt.subplots(1, len(panels), figsize=(7.0, 3.6), squeeze=False, layout="constrained")
+    present = set()
     for ax, p in zip(axs[0], panels):
         u, v = np.asarray(p["u"]), np.asarray(p["v"])
+        present |= {int(c) for c in np.unique(p["counts"])}
         im = ax.pcolormesh(u, v, p["counts"], cmap=cmap, norm=norm, shading="nearest", rasterized=True)
         for k, (xs, ys) in enumerate(p["locus"]):
             xs, ys = np.atleast_1d(xs), np.atleast_1d(ys)
@@ -308,8 +311,9 @@ def solution_map_figure(panels):
         ax.set_ylabel(p["ylabel"])
         ax.set_title(p["title"], fontsize=10)
         ax.legend(loc="lower left", fontsize=8, framealpha=0.9)
+    present |= {-1}
     cb = fig.colorbar(im, ax=axs[0].tolist(), ticks=values, shrink=0.9)
-    cb.ax.set_yticklabels(["self-motion", "0", "1", "2", "3", "4"])
+    cb.ax.set_yticklabels(["self-motion" if v == -1 else (str(v) if v in present else "") for v in values])
     cb.set_label("real assembly modes")
     return fig
 
@@ -323,26 +327,42 @@ def perturbation_figure(studies):
         (eps > 0 only).  Three panels: number of real modes, largest condition number
         of the actuated Jacobian, and the real parts of the DKM polynomial's roots in rho_1x.
     """
-    fig, axs = plt.subplots(3, 1, figsize=(7.0, 8.4), sharex=True)
+    fig, axs = plt.subplots(3, 1, figsize=(7.0, 8.6), sharex=True)
     markers = ["o", "s", "^", "D"]
     for k, (label, recs) in enumerate(studies.items()):
         eps = np.array([r["eps"] for r in recs])
         m = markers[k % len(markers)]
-        axs[0].semilogx(eps, [r["count"] if not r["positive_dimensional"] else np.nan for r in recs],
-                        marker=m, ms=4, lw=1, label=label)
-        axs[1].loglog(eps, [max(r["conditions"]) if r["conditions"] else np.nan for r in recs], marker=m, ms=4,
-                      lw=1, label=label)
+        flagged = np.array([r["positive_dimensional"] for r in recs])
+        counts = np.array([r["count"] for r in recs], dtype=float)
+        real_roots = np.array([np.sum(np.abs(np.imag(r["roots"])) < 1e-8 * (1 + np.abs(r["roots"]))) for r in recs])
+        shift = 0.08 * (k - 1)
+        axs[0].semilogx(eps, np.where(flagged, 5.0, counts) + shift, marker=m, ms=5, lw=1, color=f"C{k}",
+                        label=label + " (closed form)")
+        axs[0].semilogx(eps, real_roots + shift, marker=m, ms=4, lw=0.8, ls=":", mfc="none", color=f"C{k}",
+                        label="real roots of the polynomial" if k == 0 else None)
+        conds = [max(r["conditions"]) if r["conditions"] else np.nan for r in recs]
+        axs[1].loglog(eps, np.where(flagged, np.nan, conds), marker=m, ms=4, lw=1, label=label)
         for j, r in enumerate(recs):
-            real = np.real(r["roots"][np.abs(np.imag(r["roots"])) < 1e-6 * (1 + np.abs(r["roots"]))])
-            axs[2].semilogx(np.full(real.shape, r["eps"]), real, ls="none", marker=m, ms=4,
+            real = np.real(r["roots"][np.abs(np.imag(r["roots"])) < 1e-8 * (1 + np.abs(r["roots"]))])
+            axs[2].semilogx(np.full(real.shape, r["eps"]), real + shift / 4, ls="none", marker=m, ms=4,
                             color=f"C{k}", label=label if j == 0 else None)
-    axs[0].set_ylabel("real assembly modes")
-    axs[0].set_yticks([0, 1, 2, 3, 4])
+    axs[0].set_ylabel("number of solutions")
+    axs[0].set_yticks([0, 1, 2, 3, 4, 5])
+    axs[0].set_yticklabels(["0", "1", "2", "3", "4", "self-motion\nreported"])
+    axs[0].set_ylim(-0.3, 5.6)
     axs[1].set_ylabel("largest cond(J)")
     axs[2].set_ylabel(r"real roots $\rho_{1x}$")
     axs[2].set_xlabel(r"distance $\varepsilon$ from the self-motion conditions")
     for ax in axs:
         ax.grid(True, which="major", alpha=0.3)
-    axs[0].legend(fontsize=8, loc="best")
+    axs[0].legend(fontsize=7.5, loc="lower left", ncol=1, framealpha=0.9)
     fig.tight_layout()
     return fig
+
+
+def animation_html(anim, frame_format: str = "png") -> str:
+    """The animation as self-contained HTML/JavaScript (frames embedded; plays without a network)."""
+    if frame_format not in ("png", "jpeg"):
+        raise ValueError(f"frame_format must be 'png' or 'jpeg', got {frame_format!r}")
+    with matplotlib.rc_context({"animation.frame_format": frame_format}):
+        return anim.to_jshtml(default_mode="loop", embed_frames=True)

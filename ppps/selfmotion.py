@@ -503,3 +503,50 @@ def cardanic_drawing(design: Design, actuated: dict, n: int = 8) -> dict:
     per_frame = [dict(fixed, **{"rolling circle": (num["G"][j], rc)}) for j in range(n)]
     return {"poses": num["poses"], "axes_lines": [(O, u[i]) for i in range(3)],
             "circles": per_frame[0], "circles_per_frame": per_frame, "numeric": num}
+
+
+def axes_concurrency_condition(design: Design):
+    """When the three passive axes meet in one point (paper, §2.2, the concurrent-axes remark).
+
+    In the plane, the passive axis of leg i is the line n_i . p = rho_iy (n_i the
+    leg frame's y axis).  With lambda = (n2 x n3, n3 x n1, n1 x n2), sum lambda_i n_i = 0,
+    so the three lines have a common point exactly when sum lambda_i rho_iy = 0.
+
+    Returns
+    -------
+    (list, sympy.Expr, list)
+        lambda, the concurrency condition (an expression equal to zero), and the
+        angles between the axes in degrees (modulo 180).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> axes_concurrency_condition(paper_design())[1]
+    sqrt(3)*rho1y/2 + sqrt(3)*rho2y/2 + sqrt(3)*rho3y/2
+    """
+    from .geometry import leg_frame
+    if not isinstance(design, Design):
+        raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
+    n = [leg_frame(design, i)[:2, 1] for i in (1, 2, 3)]
+    lam = [sp.nsimplify(sp.Matrix.hstack(n[j], n[k]).det()) for j, k in ((1, 2), (2, 0), (0, 1))]
+    condition = sp.expand(sum(l * S.rho[i + 1]["y"] for i, l in enumerate(lam)))
+    a = design.leg_angles_deg
+    angles = sorted({sp.nsimplify((a[i] - a[j]) % 180) for i, j in ((0, 1), (1, 2), (0, 2))})
+    return lam, condition, angles
+
+
+def dropped_condition_polynomials(design: Design) -> list:
+    """For each self-motion condition: the DKM polynomial on the set where only the other two hold.
+
+    Each entry is (dropped condition, substitution used, coefficients of the restricted polynomial).
+    A condition is needed when its restricted polynomial is not identically zero.
+    """
+    conds = self_motion_conditions(design)
+    coeffs = dkm_polynomial(design).all_coeffs()
+    out = []
+    for k, cond in enumerate(conds):
+        kept = [c for j, c in enumerate(conds) if j != k]
+        unknowns = [next(s for s in sorted(c.free_symbols, key=str, reverse=True)) for c in kept]
+        sol = sp.solve(kept, unknowns, dict=True)[0]
+        out.append((cond, sol, [sp.expand(c.subs(sol)) for c in coeffs]))
+    return out
