@@ -4,6 +4,7 @@ parts:
   - caption: The study
     chapters:
       - file: 01-geometry
+      - file: 02-direct-kinematics
   - caption: Back matter
     chapters:
       - file: references

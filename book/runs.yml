@@ -9,3 +9,14 @@ runs:
       design_name: paper
       seed: 2018
       n_random: 25
+  - template: notebooks/02-direct-kinematics.ipynb
+    output: 02-direct-kinematics
+    parameters:
+      edge: 1
+      leg_angles_deg: [0, 120, -120]
+      design_name: paper
+      seed: 2018
+      n_random: 40
+      map_resolution: 200
+      n_postures: 6
+      animation_frames: 30
