@@ -195,9 +195,13 @@ def _plan_view(ax, design, poses, axes_lines, circles, highlight=None, extra=Non
         strong = highlight is None or j == highlight
         ax.fill(C[:, 0], C[:, 1], facecolor=COLORS["platform_face"], alpha=0.5 if strong else 0.12,
                 edgecolor=COLORS["platform"], lw=2.0 if strong else 0.8,
-                label=("platform postures" if j == 0 and highlight is None else
+                label=("platform postures (numbered)" if j == 0 and highlight is None else
                        ("platform" if strong and highlight is not None else None)))
         ax.plot(C[0, 0], C[0, 1], "o", ms=4 if strong else 2.5, color=COLORS["platform"])
+        if highlight is None and n > 1:
+            g = C.mean(axis=0)
+            ax.text(g[0], g[1], str(j + 1), ha="center", va="center", fontsize=9, color=COLORS["platform"],
+                    fontweight="bold")
     if extra is not None:
         C = _triangle(design, extra)
         ax.fill(C[:, 0], C[:, 1], facecolor="none", edgecolor="black", lw=1.2, ls=(0, (4, 2)),

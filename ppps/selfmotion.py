@@ -482,8 +482,10 @@ def cardanic_numeric(design: Design, actuated: dict, phis) -> dict:
     return out
 
 
-def cardanic_drawing(design: Design, actuated: dict, n: int = 8) -> dict:
+def cardanic_drawing(design: Design, actuated: dict, n: int = 8, phase: float = 0.0) -> dict:
     """Data for Figure 2 and its animation: n postures, the passive axes and the circles.
+
+    The postures are at phi = phase + 2 pi k / n along the family (phi: rotation about z).
 
     Returns
     -------
@@ -494,7 +496,7 @@ def cardanic_drawing(design: Design, actuated: dict, n: int = 8) -> dict:
     import numpy as np
     if not isinstance(n, int) or n < 1:
         raise ValueError(f"n must be a positive integer, got {n!r}")
-    phis = 2 * np.pi * np.arange(n) / n
+    phis = phase + 2 * np.pi * np.arange(n) / n
     num = cardanic_numeric(design, actuated, phis)
     O, nd = _common_point(design, actuated)
     u = np.stack([np.cos(nd["theta"]), np.sin(nd["theta"])], axis=1)
