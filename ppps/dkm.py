@@ -33,7 +33,8 @@ from .kinematics import inverse_kinematics
 __all__ = [
     "distance_equations", "dkm_polynomial", "monic_quadratic_resultant",
     "DKMSolution", "direct_kinematics", "validate_actuated", "tilt_equation_coefficients",
-    "count_real_solutions", "ACTUATED_NAMES",
+    "count_real_solutions", "ACTUATED_NAMES", "SelfMotionFamily", "leg_points_world", "actuated_jacobian",
+    "dkm_polynomial_coefficients", "perturbation_study",
 ]
 
 ACTUATED_NAMES = tuple(str(s) for s in S.actuated)

@@ -18,6 +18,7 @@ from .geometry import base_points, leg_frame, platform_points, rotation_matrix  
 from .kinematics import inverse_kinematics, validate_pose  # noqa: E402
 
 __all__ = ["STYLE", "COLORS", "apply_style", "publish", "robot_figure", "draw_robot", "draw_platform"]
+__all__ += ["cardanic_figure", "cardanic_animation", "animation_html", "solution_map_figure", "perturbation_figure"]
 
 COLORS = {
     "actuated": "#1f5fbf",

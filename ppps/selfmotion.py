@@ -24,7 +24,9 @@ from . import symbols as S
 from .design import Design
 from .dkm import dkm_polynomial
 
-__all__ = ["self_motion_conditions", "SelfMotionLocus", "self_motion_locus", "real_zero_set_of_form"]
+__all__ = ["self_motion_conditions", "SelfMotionLocus", "self_motion_locus", "real_zero_set_of_form",
+           "solution_components", "cardanic_family", "family_residuals", "cardanic_geometry", "locus_values",
+           "cardanic_numeric", "cardanic_drawing", "axes_concurrency_condition", "dropped_condition_polynomials"]
 
 
 def real_zero_set_of_form(form, variables):
@@ -172,7 +174,7 @@ def self_motion_conditions(design: Design) -> list:
 # ---------------------------------------------------------------------------
 # The complete solution set at exact actuated values (Groebner splitting)
 # ---------------------------------------------------------------------------
-_S3 = sp.Symbol("s_sqrt3", positive=True)
+from .dkm import _SQRT3 as _S3  # noqa: E402  (sqrt(3) as a variable, shared with the elimination)
 
 
 def _to_s(expr):
@@ -447,7 +449,7 @@ def cardanic_numeric(design: Design, actuated: dict, phis) -> dict:
         ``poses`` (list), ``circumradius`` (float).
     """
     import numpy as np
-    from .geometry import platform_points, rotation_matrix
+    from .geometry import rotation_matrix
     fam = _family_of(design, actuated)
     O, nd = _common_point(design, actuated)
     V = nd["V"]
