@@ -18,6 +18,7 @@ from .geometry import base_points, leg_frame, platform_points, rotation_matrix  
 from .kinematics import inverse_kinematics, validate_pose  # noqa: E402
 
 __all__ = ["STYLE", "COLORS", "apply_style", "publish", "robot_figure", "draw_robot", "draw_platform"]
+__all__ += ["singularity_surfaces_figure", "singular_poses_figure", "sigma_min_scan_figure"]
 
 COLORS = {
     "actuated": "#1f5fbf",
@@ -159,4 +160,151 @@ def robot_figure(design: Design, pose, *, title=None, elev=24, azim=-72):
     if title:
         ax.set_title(title)
     fig.subplots_adjust(left=0.0, right=1.0, bottom=0.02, top=0.98)
+    return fig
+
+
+# ---------------------------------------------------------------------------
+# Parallel singularities (paper, section 3, Figure 3).
+# ---------------------------------------------------------------------------
+
+def singularity_surfaces_figure(surfaces, labels, *, resolution=60, elev=22, azim=-58, title=None):
+    """The singularity surfaces in (q2, q3, q4) inside the unit ball (regenerates the paper's Figure 3).
+
+    Parameters
+    ----------
+    surfaces : list of SymPy quadrics in q2, q3, q4 (from ``ppps.singularity_surfaces``)
+    labels : list of str, one legend entry per surface
+    resolution : int, samples per surface parameter
+
+    Examples
+    --------
+    >>> from ppps import paper_design, singularity_surfaces
+    >>> fig = singularity_surfaces_figure(singularity_surfaces(paper_design()), ["a", "b"], resolution=12)
+    >>> fig.axes[0].get_xlabel()
+    '$q_2$'
+    """
+    from matplotlib.patches import Patch
+    from .singularity import surface_mesh
+
+    if len(labels) != len(surfaces):
+        raise ValueError(f"need one label per surface: {len(surfaces)} surfaces, {len(labels)} labels")
+    palette = [COLORS["surface_a"], COLORS["surface_b"], COLORS["accent"], COLORS["passive"]]
+    fig = plt.figure(figsize=(7.0, 6.0))
+    ax = fig.add_subplot(projection="3d")
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 37), np.linspace(0, np.pi, 19))
+    ax.plot_wireframe(np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v), color="0.75", linewidth=0.4,
+                      rstride=2, cstride=2)
+    handles = []
+    for k, (f, label) in enumerate(zip(surfaces, labels)):
+        color = palette[k % len(palette)]
+        X, Y, Z = surface_mesh(f, resolution)
+        ax.plot_surface(X, Y, Z, color=color, alpha=0.32, linewidth=0.25, edgecolor=color, shade=True,
+                        rstride=max(1, resolution // 20), cstride=max(1, resolution // 20))
+        handles.append(Patch(facecolor=color, edgecolor=color, alpha=0.6, label=label))
+    handles.append(Patch(facecolor="white", edgecolor="0.6", label="unit sphere $q_2^2+q_3^2+q_4^2=1$"))
+    ax.set_xlim(-1, 1)
+    ax.set_ylim(-1, 1)
+    ax.set_zlim(-1, 1)
+    ax.set_box_aspect((1, 1, 1))
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_ticks([-1, -0.5, 0, 0.5, 1])
+    ax.set_xlabel("$q_2$")
+    ax.set_ylabel("$q_3$")
+    ax.set_zlabel("$q_4$")
+    ax.view_init(elev=elev, azim=azim)
+    ax.legend(handles=handles, loc="upper left", frameon=False)
+    if title:
+        ax.set_title(title)
+    fig.subplots_adjust(left=0.0, right=0.95, bottom=0.02, top=0.97)
+    return fig
+
+
+def singular_poses_figure(design: Design, poses, titles):
+    """The robot at one singular pose per family: 3-D view (top row) and plan view (bottom row).
+
+    The plan view draws, through each vertex C_i, the line of the horizontal
+    constraint that leg i puts on the platform (its actuated y direction).
+
+    Examples
+    --------
+    >>> from ppps import paper_design, home_pose
+    >>> pose = {k: float(v) for k, v in home_pose(paper_design()).items()}
+    >>> len(singular_poses_figure(paper_design(), [pose], ["home"]).axes)
+    2
+    """
+    if len(poses) != len(titles) or not poses:
+        raise ValueError("need one title per pose, and at least one pose")
+    n = len(poses)
+    fig = plt.figure(figsize=(7.0, 6.8))
+    grid = fig.add_gridspec(2, n, height_ratios=[1.25, 1.0])
+    r = float(design.base_radius) * 1.1
+    for k, (pose, title) in enumerate(zip(poses, titles)):
+        ax = fig.add_subplot(grid[0, k], projection="3d")
+        draw_robot(ax, design, pose, labels=False)
+        ax.set_xlim(-r, r)
+        ax.set_ylim(-r, r)
+        ax.set_zlim(-1.0, 1.0)
+        ax.set_box_aspect((1, 1, 0.6))
+        ax.set_xticks([-2, 0, 2])
+        ax.set_yticks([-2, 0, 2])
+        ax.set_zticks([-1, 0, 1])
+        ax.set_xlabel("$x$", labelpad=-6)
+        ax.set_ylabel("$y$", labelpad=-6)
+        ax.set_zlabel("$z$", labelpad=-6)
+        ax.tick_params(labelsize=8, pad=-2)
+        ax.view_init(elev=24, azim=-72)
+        ax.set_title(title, fontsize=10)
+        top = fig.add_subplot(grid[1, k])
+        p = validate_pose(pose)
+        R = rotation_matrix((p["q1"], p["q2"], p["q3"], p["q4"]))
+        P = np.array([p["x"], p["y"], p["z"]])
+        C = np.array([R @ _np(V) + P for V in platform_points(design)])
+        top.fill(C[:, 0], C[:, 1], facecolor=COLORS["platform_face"], edgecolor=COLORS["platform"], lw=2,
+                 label="platform (plan view)")
+        for i in (1, 2, 3):
+            F = np.array(leg_frame(design, i).evalf(), dtype=float)
+            ey = F[:, 1]
+            line = np.array([C[i - 1] - 3 * ey, C[i - 1] + 3 * ey])
+            top.plot(line[:, 0], line[:, 1], color=COLORS["actuated"], lw=1.0, ls="--",
+                     label="horizontal constraint lines" if i == 1 else None)
+            top.annotate(f"$C_{i}$", C[i - 1, :2], textcoords="offset points",
+                         xytext=[(6, 4), (-16, 6), (-16, -14)][i - 1], fontsize=10)
+        top.set_xlim(-1.6, 1.6)
+        top.set_ylim(-1.6, 1.6)
+        top.set_aspect("equal")
+        top.set_xlabel("$x$")
+        top.set_ylabel("$y$")
+        if k == 0:
+            top.legend(loc="lower left", fontsize=8, frameon=True)
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.07, top=0.96, wspace=0.3, hspace=0.12)
+    return fig
+
+
+def sigma_min_scan_figure(scan, labels):
+    """sigma_min(A) along a great circle of quaternions, with the zeros of each factor of det A marked.
+
+    ``scan`` is the dictionary of ``ppps.singularity.great_circle_scan``; ``labels`` names each factor.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> from ppps.singularity import great_circle_scan
+    >>> scan = great_circle_scan(paper_design(), 1, 61)
+    >>> fig = sigma_min_scan_figure(scan, ["a", "b", "c"])
+    >>> fig.axes[0].get_yscale()
+    'log'
+    """
+    if len(labels) != len(scan["factors"]):
+        raise ValueError("need one label per factor")
+    palette = [COLORS["surface_a"], COLORS["accent"], COLORS["surface_b"], COLORS["platform"]]
+    fig, ax = plt.subplots(figsize=(7.0, 3.8))
+    ax.semilogy(scan["s"], scan["sigma"], color="black", lw=1.4, label=r"$\sigma_{\min}(\mathbf{A})$")
+    for k, (roots, label) in enumerate(zip(scan["roots"], labels)):
+        for j, s in enumerate(roots):
+            ax.axvline(s, color=palette[k % len(palette)], ls="--", lw=1.2, label=label if j == 0 else None)
+    ax.set_xlabel("position $s$ on the great circle $q(s) = a\\cos s + b\\sin s$ (rad)")
+    ax.set_ylabel(r"smallest singular value of $\mathbf{A}$")
+    ax.set_xlim(scan["s"][0], scan["s"][-1])
+    ax.legend(loc="lower right", fontsize=8, ncol=2)
+    fig.tight_layout()
     return fig

@@ -64,6 +64,7 @@ SPECIFICATIONS = {
     "design_name": (_text, "a short name for the design"),
     "seed": (_integer(0, 2**32 - 1), "an integer from 0 to 2**32 - 1"),
     "n_random": (_integer(1, 10_000), "an integer from 1 to 10000 (random test points)"),
+    "resolution": (_integer(8, 400), "an integer from 8 to 400 (samples per surface parameter in plots)"),
 }
 
 

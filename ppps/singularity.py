@@ -38,7 +38,7 @@ __all__ = [
     "singularity_surfaces", "classify_quadric", "surface_mesh", "nearest_singular_orientation",
     "singular_family_orientations",
     "jacobian_function", "finite_difference_jacobian", "smallest_singular_value",
-    "quaternion_product", "random_unit_quaternions",
+    "quaternion_product", "random_unit_quaternions", "great_circle_scan",
 ]
 
 _ORIENTATION = (S.q2, S.q3, S.q4)
@@ -545,3 +545,75 @@ def random_unit_quaternions(n: int, seed: int) -> np.ndarray:
     q /= np.linalg.norm(q, axis=1, keepdims=True)
     q[q[:, 0] < 0] *= -1
     return q
+
+
+def great_circle_scan(design: Design, seed: int, n: int = 721, tries: int = 50) -> dict:
+    """The smallest singular value of A along a great circle of unit quaternions.
+
+    The circle q(s) = cos(s) a + sin(s) b, s in [0, pi], through two random
+    orthonormal quaternions a, b passes through every rotation class at most
+    once.  The zeros of each factor of det A along the circle are located by
+    bisection; sigma_min should vanish there and only there.  Circles are drawn
+    from ``seed`` until one crosses every factor (at most ``tries`` circles;
+    ``attempt`` in the result says how many were drawn).
+
+    Returns
+    -------
+    dict
+        ``s`` (n,), ``q`` (n, 4), ``sigma`` (n,), ``factors`` (list of
+        factor expressions), ``roots``: for each factor the list of s where it
+        vanishes, ``sigma_at_roots``: sigma_min at those s.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> scan = great_circle_scan(paper_design(), 1, 61)
+    >>> bool(max(max(v, default=0) for v in scan["sigma_at_roots"]) < 1e-9)
+    True
+    """
+    _check_design(design)
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 11:
+        raise ValueError(f"n must be an integer of at least 11, got {n!r}")
+    rng = np.random.default_rng(seed)
+    for attempt in range(1, tries + 1):
+        scan = _scan_circle(design, rng, n)
+        if all(scan["roots"]):
+            break
+    scan["attempt"] = attempt
+    return scan
+
+
+def _scan_circle(design, rng, n):
+    a = rng.normal(size=4)
+    a /= np.linalg.norm(a)
+    b = rng.normal(size=4)
+    b -= (b @ a) * a
+    b /= np.linalg.norm(b)
+
+    def path(s):
+        s = np.asarray(s, dtype=float)
+        return np.cos(s)[..., None] * a + np.sin(s)[..., None] * b
+
+    s = np.linspace(0.0, np.pi, n)
+    q = path(s)
+    sigma = smallest_singular_value(design, q)
+    factors = [f for f, _ in parallel_singularity(design)[1]]
+    roots, at_roots = [], []
+    for f in factors:
+        g = sp.lambdify(S.quaternion, f, "numpy")
+        vals = np.array([g(*row) for row in q], dtype=float)
+        found = []
+        for k in np.nonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) < 0)[0]:
+            lo, hi = s[k], s[k + 1]
+            flo = g(*path(lo))
+            for _ in range(60):
+                mid = (lo + hi) / 2
+                fm = g(*path(mid))
+                if np.sign(fm) == np.sign(flo):
+                    lo, flo = mid, fm
+                else:
+                    hi = mid
+            found.append((lo + hi) / 2)
+        roots.append(found)
+        at_roots.append([float(smallest_singular_value(design, path(r))) for r in found])
+    return {"s": s, "q": q, "sigma": sigma, "factors": factors, "roots": roots, "sigma_at_roots": at_roots}
