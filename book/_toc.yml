@@ -4,6 +4,9 @@ parts:
   - caption: The study
     chapters:
       - file: 01-geometry
+      - file: 03-parallel-singularities
+        sections:
+          - file: 03-parallel-singularities-legs90
   - caption: Back matter
     chapters:
       - file: references

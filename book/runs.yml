@@ -9,3 +9,21 @@ runs:
       design_name: paper
       seed: 2018
       n_random: 25
+  - template: notebooks/03-parallel-singularities.ipynb
+    output: 03-parallel-singularities
+    parameters:
+      edge: 1
+      leg_angles_deg: [0, 120, -120]
+      design_name: paper
+      seed: 2018
+      n_random: 25
+      resolution: 60
+  - template: notebooks/03-parallel-singularities.ipynb
+    output: 03-parallel-singularities-legs90
+    parameters:
+      edge: 1
+      leg_angles_deg: [0, 90, -90]
+      design_name: legs90
+      seed: 2018
+      n_random: 25
+      resolution: 60
