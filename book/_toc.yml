@@ -5,6 +5,9 @@ parts:
     chapters:
       - file: 01-geometry
       - file: 02-direct-kinematics
+      - file: 03-parallel-singularities
+        sections:
+          - file: 03-parallel-singularities-legs90
       - file: 04-self-motion-orientations
   - caption: Back matter
     chapters:
