@@ -501,8 +501,10 @@ def self_motion_locus_figure(curves, points, surfaces, *, elev=22, azim=-58):
     sec.grid(True, linewidth=0.3, alpha=0.5)
     fig.legend(handles=handles, loc="lower center", ncol=2, frameon=False, fontsize=8.5)
     fig.subplots_adjust(left=0.0, right=0.98, bottom=0.27, top=0.94, wspace=0.3)
+    return fig
 
 
+# ---------------------------------------------------------------------------
 # Parallel singularities (paper, section 3, Figure 3).
 # ---------------------------------------------------------------------------
 
