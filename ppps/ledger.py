@@ -1,0 +1,249 @@
+"""Pages and files generated from the chapters' records: the verification ledger,
+the reproducibility appendix and ``results.json``.
+
+The build driver calls :func:`write_pages` after every notebook has run and
+before the HTML is built, and :func:`write_results` once the HTML is built.
+"""
+from __future__ import annotations
+
+import importlib.metadata
+import json
+import platform
+import subprocess
+import sys
+from pathlib import Path
+
+from . import __version__
+from .paper import ITEMS, VERDICTS
+
+__all__ = ["collect", "write_pages", "write_results", "ledger_markdown", "RESULTS_SCHEMA",
+           "KEY_PACKAGES", "NOT_CHECKED"]
+
+ROOT = Path(__file__).resolve().parent.parent
+BOOK = ROOT / "book"
+NOT_CHECKED = "not checked"
+MAX_INLINE_TEX = 400
+KEY_PACKAGES = ("jupyter-book", "sphinx", "myst-nb", "sympy", "numpy", "matplotlib", "pandas",
+                "papermill", "python-flint", "sphinx-mathjax-offline")
+RESULTS_SCHEMA = Path(__file__).with_name("results.schema.json")
+
+
+def _load_records(runs) -> dict:
+    """``{run output: sidecar dict}`` for every run that has a sidecar."""
+    out = {}
+    for run in runs:
+        if run.records.exists():
+            out[run.output] = json.loads(run.records.read_text(encoding="utf-8"))
+    return out
+
+
+def collect(runs) -> list[dict]:
+    """One entry per registry item: the item, and the first record of it in plan order (or none)."""
+    sidecars = _load_records(runs)
+    entries = []
+    for it in ITEMS:
+        found = None
+        for run in runs:
+            for rec in sidecars.get(run.output, {}).get("records", []):
+                if rec["item"] == it.id:
+                    found = dict(rec, run=run.output)
+                    break
+            if found:
+                break
+        entries.append({
+            "id": it.id, "kind": it.kind, "location": it.location, "summary": it.summary,
+            "printed": it.printed, "chapter": it.chapter,
+            "verdict": found["verdict"] if found else NOT_CHECKED,
+            "constant": found.get("constant") if found else None,
+            "derived": found.get("derived") if found else None,
+            "remark": found.get("remark") if found else None,
+            "anchor": found.get("anchor") if found else None,
+            "run": found.get("run") if found else None,
+            "evidence": found.get("evidence", {}) if found else {},
+        })
+    return entries
+
+
+def _cell(text: str | None) -> str:
+    return text if text else "—"
+
+
+def _math(tex: str | None) -> str:
+    if not tex:
+        return "—"
+    return "$" + tex.replace("\n", " ") + "$"
+
+
+def _link(entry) -> str:
+    if entry["anchor"]:
+        return f"{{ref}}`proof <{entry['anchor']}>`"
+    if entry["run"]:
+        return f"{{doc}}`{entry['run']}`"
+    # An item no chapter checked: this reference cannot resolve, so the strict build fails on it.
+    return f"{{ref}}`not checked <unchecked-{entry['id']}>`"
+
+
+def ledger_markdown(entries: list[dict]) -> str:
+    """The verification chapter, as MyST markdown."""
+    counts = {v: sum(e["verdict"] == v for e in entries) for v in VERDICTS + (NOT_CHECKED,)}
+    lines = [
+        "(verification)=",
+        "# Verification ledger",
+        "",
+        "Every equation, figure and claim of the paper {cite}`chablat2018selfmotion`, with the verdict of the",
+        "chapter that checks it and a link to the section holding the proof. This page is generated at build",
+        "time from the records the chapters write; nothing in it is typed by hand.",
+        "",
+        "Verdicts: " + ", ".join(f"**{v}** {n}" for v, n in counts.items() if n) + f" (of {len(entries)} items).",
+        "",
+    ]
+    for kind, title in (("equation", "Equations"), ("figure", "Figures"), ("claim", "Claims made in the text")):
+        lines += [f"## {title}", "", "```{list-table}", ":header-rows: 1", ":widths: 28 72", "",
+                  "* - Item, verdict, proof", "  - Printed and derived"]
+        for e in (x for x in entries if x["kind"] == kind):
+            body = []
+            if e["printed"]:
+                body.append("Printed: " + _math(e["printed"]))
+            if e["derived"] and len(e["derived"]) <= MAX_INLINE_TEX:
+                body.append("Derived: " + _math(e["derived"]))
+            elif e["derived"]:
+                body.append("Derived: too long to show here; see the proof.")
+            if not body or kind != "equation":
+                body.insert(0, e["summary"] + ".")
+            verdict = f"**{e['verdict']}**" + (f" (constant ${e['constant']}$)" if e["constant"] not in (None, "1") else "")
+            lines += [f"* - {e['location']}", "", f"    {verdict}", "", f"    {_link(e)}", "  - " + body[0]]
+            lines += ["", *("    " + b for b in sum(([x, ""] for x in body[1:]), []))] if len(body) > 1 else []
+        lines += ["```", ""]
+    remarks = [e for e in entries if e["remark"] or e["verdict"] in ("differs", "not reproduced")]
+    lines += ["(verification-errata)=", "## Remarks and errata", ""]
+    if remarks:
+        for e in remarks:
+            ev = "; ".join(f"{k}: {v}" for k, v in list(e["evidence"].items())[:4])
+            lines.append(f"- **{e['location']}** ({e['verdict']}): {e['remark'] or e['summary']}"
+                         + (f" *Evidence:* {ev}." if ev else "") + f" See {_link(e)}.")
+    else:
+        lines.append("No remark was recorded.")
+    lines.append("")
+    return "\n".join(lines)
+
+
+def _git_commit() -> dict:
+    def git(*args):
+        try:
+            return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True, timeout=10).stdout.strip()
+        except (OSError, subprocess.SubprocessError):
+            return ""
+    commit = git("rev-parse", "HEAD") or "unknown"
+    dirty = bool(git("status", "--porcelain", "--untracked-files=no"))
+    return {"commit": commit, "dirty": dirty}
+
+
+def _versions() -> dict:
+    out = {}
+    for name in KEY_PACKAGES:
+        try:
+            out[name] = importlib.metadata.version(name)
+        except importlib.metadata.PackageNotFoundError:
+            out[name] = None
+    return out
+
+
+def _run_table(runs, sidecars) -> list[dict]:
+    rows = []
+    for run in runs:
+        sc = sidecars.get(run.output, {})
+        rows.append({"run": run.output, "template": str(run.template.relative_to(ROOT)),
+                     "parameters": run.parameters, "seconds": sc.get("seconds")})
+    return rows
+
+
+def reproducibility_markdown(runs) -> str:
+    """The reproducibility appendix, as MyST markdown."""
+    sidecars = _load_records(runs)
+    git = _git_commit()
+    versions = _versions()
+    lines = [
+        "(reproducibility)=",
+        "# Reproducibility",
+        "",
+        "This appendix is generated at build time. It records what produced the pages of this book.",
+        "",
+        "## Source and environment",
+        "",
+        f"- `ppps` version: {__version__}",
+        f"- git commit: `{git['commit']}`" + (" (with uncommitted changes)" if git["dirty"] else ""),
+        f"- Python: {platform.python_version()} ({platform.python_implementation()}, {platform.system()} {platform.machine()})",
+        "- Pinned environment: `environment.txt` in the repository (every package, transitive ones included).",
+        "",
+        "```{list-table} Key packages",
+        ":header-rows: 1",
+        "",
+        "* - package",
+        "  - version",
+    ]
+    for k, v in versions.items():
+        lines += [f"* - `{k}`", f"  - {v or 'not installed'}"]
+    lines += ["```", "", "## Runs", "",
+              "Each chapter is a papermill template executed with the parameters below; the time is the",
+              "execution time of the notebook when it was last executed.", "",
+              "```{list-table}", ":header-rows: 1", "", "* - run", "  - template", "  - parameters", "  - seconds"]
+    for row in _run_table(runs, sidecars):
+        params = ", ".join(f"`{k}={json.dumps(v)}`" for k, v in row["parameters"].items()) or "defaults"
+        lines += [f"* - {{doc}}`{row['run']}`", f"  - `{row['template']}`", f"  - {params}",
+                  f"  - {row['seconds'] if row['seconds'] is not None else '—'}"]
+    first = runs[0].output if runs else "01-geometry"
+    lines += ["```", "", "## Rerunning", "",
+              "From a clone of the repository at the commit above, on Debian with Python 3.11:", "",
+              "```bash", "make book      # creates .venv from environment.txt, executes every run, builds _build/html",
+              "make test      # every test, the strict build included", "```", "",
+              "To rerun one chapter with other parameters and rebuild the book:", "",
+              "```bash", f".venv/bin/python -m ppps.book --only {first} --set seed=7", "```", "",
+              "or execute a template directly with papermill, from the `book/` folder:", "",
+              "```bash",
+              f"cd book && PYTHONPATH=.. ../.venv/bin/papermill -k python3 ../notebooks/{first}.ipynb /tmp/{first}.ipynb -p seed 7",
+              "```", "",
+              "Every run's parameters are checked by `ppps.params.validate`; a bad value stops the run with one line",
+              "naming the parameter and what it accepts.", ""]
+    if (BOOK / "_generated" / "benchmark.md").exists():
+        lines += ["## Build times", "", (BOOK / "_generated" / "benchmark.md").read_text(encoding="utf-8"), ""]
+    return "\n".join(lines)
+
+
+def write_pages(runs, outcomes=None) -> list[str]:
+    """Write ``book/verification.md`` and ``book/reproducibility.md``; return the ids not checked."""
+    entries = collect(runs)
+    (BOOK / "verification.md").write_text(ledger_markdown(entries), encoding="utf-8")
+    (BOOK / "reproducibility.md").write_text(reproducibility_markdown(runs), encoding="utf-8")
+    missing = [e["id"] for e in entries if e["verdict"] == NOT_CHECKED]
+    if missing:
+        print(f"error: no chapter checked {', '.join(missing)}: the ledger marks them 'not checked' "
+              "and the strict build fails on them", file=sys.stderr)
+    return missing
+
+
+def results(runs) -> dict:
+    """The content of ``results.json`` (see ``ppps/results.schema.json``)."""
+    sidecars = _load_records(runs)
+    return {
+        "schema_version": 1,
+        "study": "Self-motion of the 3-PPPS robot: a reproducible study",
+        "paper": {"title": "Self-Motion of the 3-PPPS Parallel Robot with Delta-Shaped Base",
+                  "authors": ["Damien Chablat", "Erika Ottaviano", "Swaminath Venkateswaran"],
+                  "arxiv": "1806.03951"},
+        "ppps_version": __version__,
+        "git": _git_commit(),
+        "python": platform.python_version(),
+        "packages": _versions(),
+        "runs": _run_table(runs, sidecars),
+        "items": collect(runs),
+    }
+
+
+def write_results(html_dir: Path, runs=None) -> Path:
+    """Write ``results.json`` into the built HTML folder."""
+    if runs is None:
+        from .book import load_plan
+        runs = load_plan()
+    path = Path(html_dir) / "results.json"
+    path.write_text(json.dumps(results(runs), indent=1, sort_keys=True, default=str) + "\n", encoding="utf-8")
+    return path
