@@ -28,3 +28,8 @@ from .selfmotion import self_motion_conditions  # noqa: E402
 
 __all__ += ["dkm", "selfmotion", "distance_equations", "dkm_polynomial", "direct_kinematics",
             "self_motion_conditions"]
+# Parallel singularities (paper, section 3).
+from . import singularity  # noqa: E402
+from .singularity import jacobians, parallel_singularity, singularity_surfaces  # noqa: E402
+
+__all__ += ["singularity", "jacobians", "parallel_singularity", "singularity_surfaces"]
