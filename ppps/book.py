@@ -252,8 +252,26 @@ def _generate_pages(runs: list[Run], outcomes: list[Outcome]) -> None:
     ledger.write_pages(runs, outcomes)
 
 
-def build_html() -> tuple[bool, str]:
-    """Strict Sphinx build into the staging folder; on success replace ``_build/html``."""
+def html_key() -> str:
+    """Hash of every input of the HTML build: book sources, executed notebooks, configuration."""
+    h = hashlib.sha256()
+    files = [ROOT / "_config.yml"] + sorted(p for p in BOOK.rglob("*") if p.is_file() and ".ipynb_checkpoints" not in p.parts)
+    for f in files:
+        h.update(str(f.relative_to(ROOT)).encode())
+        h.update(f.read_bytes())
+    h.update(_environment_digest().encode())
+    return h.hexdigest()
+
+
+def build_html(force: bool = False) -> tuple[bool, str]:
+    """Strict Sphinx build into the staging folder; on success replace ``_build/html``.
+
+    Skipped when the HTML of the same inputs (see :func:`html_key`) is already in ``_build/html``.
+    """
+    key = html_key()
+    key_file = HTML / ".ppps-html-key"
+    if not force and key_file.exists() and key_file.read_text() == key and (HTML / "index.html").exists():
+        return True, "unchanged"
     STAGING.mkdir(parents=True, exist_ok=True)
     cmd = [str(Path(sys.executable).parent / "jupyter-book"), "build", str(BOOK), "--path-output", str(STAGING),
            "-W", "-n", "--keep-going", "--all"]
@@ -270,6 +288,7 @@ def build_html() -> tuple[bool, str]:
         shutil.rmtree(tmp)
     shutil.copytree(staged, tmp)
     _after_html(tmp)
+    (tmp / ".ppps-html-key").write_text(key)
     old = BUILD / ".html-old"
     if HTML.exists():
         HTML.rename(old)
@@ -329,7 +348,11 @@ def build(force: bool = False, html: bool = True, only: list[str] | None = None,
         return 1
     _generate_pages(runs, outcomes)
     t1 = time.perf_counter()
-    ok, problems = build_html()
+    ok, problems = build_html(force=force)
+    if ok and problems == "unchanged":
+        print(f"HTML unchanged (same inputs as the last build); total {time.perf_counter() - t0:.1f}s: "
+              f"{HTML.relative_to(ROOT)}/index.html", flush=True)
+        return 0
     if not ok:
         print("error: the strict book build failed (warnings are errors):", file=sys.stderr)
         print(problems, file=sys.stderr)

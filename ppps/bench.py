@@ -1,0 +1,192 @@
+"""Benchmark of the whole study: prints figures, asserts nothing.
+
+Usage::
+
+    python -m ppps.bench            # everything (cold build in a scratch copy: a few minutes)
+    python -m ppps.bench --quick    # symbolic steps and the solver only
+
+Measured in one run on the current machine:
+
+- the cold build (a scratch copy of the repository with no caches: every
+  notebook executed, then the HTML), a rebuild with nothing changed, and a
+  rebuild after editing one chapter (which must re-execute that chapter only);
+- each notebook's execution time;
+- each symbolic step of the study with SymPy and with the independent engine
+  (python-flint), as a ratio;
+- the vectorized direct-kinematics solver against a per-point loop, as a ratio.
+
+The figures are also written to ``_build/benchmark.json`` and, as a Markdown
+table, to ``book/_generated/benchmark.md`` (shown in the reproducibility appendix).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+TARGETS = {"cold build (s)": 90.0, "unchanged rebuild (s)": 10.0, "solver speed-up": 100.0, "symbolic step (s)": 10.0}
+
+
+def _copy_repository(dest: Path) -> Path:
+    ignore = shutil.ignore_patterns(".venv", "_build", ".git", "__pycache__", "*.records.json", ".pytest_cache")
+    shutil.copytree(ROOT, dest, ignore=ignore)
+    for nb in (dest / "book").glob("*.ipynb"):
+        nb.unlink()
+    return dest
+
+
+def _drive(copy: Path, *args) -> tuple[float, str]:
+    env = dict(os.environ, PYTHONPATH=str(copy))
+    t = time.perf_counter()
+    proc = subprocess.run([sys.executable, "-m", "ppps.book", *args], cwd=copy, env=env,
+                          capture_output=True, text=True)
+    elapsed = time.perf_counter() - t
+    if proc.returncode != 0:
+        raise RuntimeError(f"build failed in {copy}:\n{proc.stdout}\n{proc.stderr}")
+    return elapsed, proc.stdout
+
+
+def _executed(stdout: str) -> dict:
+    """``{run: seconds}`` for the notebooks a driver run executed (cached ones excluded)."""
+    out = {}
+    for line in stdout.splitlines():
+        m = re.match(r"\s+(\S+)\s+([0-9.]+)s\s+ok", line)
+        if m:
+            out[m.group(1)] = float(m.group(2))
+    return out
+
+
+def measure_builds() -> dict:
+    with tempfile.TemporaryDirectory(prefix="ppps-bench-") as tmp:
+        copy = _copy_repository(Path(tmp) / "repo")
+        cold, out = _drive(copy)
+        notebooks = _executed(out)
+        unchanged, out2 = _drive(copy)
+        re_unchanged = _executed(out2)
+        templates = sorted((copy / "notebooks").glob("*.ipynb"))
+        edited = templates[0]
+        nb = json.loads(edited.read_text())
+        md = next(c for c in nb["cells"] if c["cell_type"] == "markdown")
+        src = "".join(md["source"]) if isinstance(md["source"], list) else md["source"]
+        md["source"] = src + "\n\n<!-- benchmark edit -->\n"
+        edited.write_text(json.dumps(nb, indent=1))
+        one, out3 = _drive(copy)
+        re_one = _executed(out3)
+    return {"cold build (s)": cold, "unchanged rebuild (s)": unchanged,
+            "rebuild after editing one chapter (s)": one, "edited template": edited.name,
+            "re-executed when unchanged": sorted(re_unchanged), "re-executed after the edit": sorted(re_one),
+            "notebooks (s)": notebooks}
+
+
+def _timed(fn, *args, repeat=1):
+    best = float("inf")
+    result = None
+    for _ in range(repeat):
+        t = time.perf_counter()
+        result = fn(*args)
+        best = min(best, time.perf_counter() - t)
+    return best, result
+
+
+def measure_symbolic() -> list[dict]:
+    """Each symbolic step with SymPy and, where there is one, with the independent engine."""
+    import ppps
+    from ppps import engines
+
+    d = ppps.paper_design()
+    rows = []
+    for name, sympy_step, flint_step in engines.benchmark_steps(d):
+        t_sympy, _ = _timed(sympy_step)
+        t_flint = _timed(flint_step)[0] if flint_step else None
+        rows.append({"step": name, "sympy (s)": t_sympy, "flint (s)": t_flint,
+                     "ratio sympy/flint": (t_sympy / t_flint) if t_flint else None})
+    return rows
+
+
+def measure_solver(n_grid: int = 200) -> dict:
+    import numpy as np
+
+    import ppps
+    from ppps import dkm
+
+    d = ppps.paper_design()
+    rng = np.random.default_rng(0)
+    actuated = {k: rng.uniform(-0.3, 0.3, size=n_grid * n_grid) for k in ("rho1y", "rho1z", "rho2y", "rho2z", "rho3y", "rho3z")}
+    t_vec, _ = _timed(dkm.count_real_solutions, d, actuated, repeat=3)
+    n_loop = 200
+    t = time.perf_counter()
+    for i in range(n_loop):
+        ppps.direct_kinematics(d, {k: float(v[i]) for k, v in actuated.items()})
+    t_loop = (time.perf_counter() - t) / n_loop
+    per_point_vec = t_vec / (n_grid * n_grid)
+    return {"points": n_grid * n_grid, "vectorized (s)": t_vec, "vectorized per point (s)": per_point_vec,
+            "loop per point (s)": t_loop, "solver speed-up": t_loop / per_point_vec}
+
+
+def _fmt(v):
+    if v is None:
+        return "—"
+    if isinstance(v, float):
+        return f"{v:.3g}" if abs(v) < 1000 else f"{v:.0f}"
+    return str(v)
+
+
+def markdown(results: dict) -> str:
+    lines = ["| measure | value | target |", "|---|---|---|"]
+    b = results.get("builds", {})
+    for key in ("cold build (s)", "unchanged rebuild (s)", "rebuild after editing one chapter (s)"):
+        if key in b:
+            target = TARGETS.get(key)
+            lines.append(f"| {key} | {_fmt(b[key])} | {'≤ ' + _fmt(target) if target else ''} |")
+    if b:
+        lines.append(f"| notebooks re-executed when nothing changed | {', '.join(b['re-executed when unchanged']) or 'none'} | none |")
+        lines.append(f"| notebooks re-executed after editing `{b['edited template']}` | "
+                     f"{', '.join(b['re-executed after the edit']) or 'none'} | that chapter only |")
+        for nb, sec in b["notebooks (s)"].items():
+            lines.append(f"| notebook `{nb}` (s) | {_fmt(sec)} | |")
+    for row in results.get("symbolic", []):
+        lines.append(f"| {row['step']}: SymPy (s) / flint (s) / ratio | {_fmt(row['sympy (s)'])} / "
+                     f"{_fmt(row['flint (s)'])} / {_fmt(row['ratio sympy/flint'])} | SymPy ≤ 10 |")
+    s = results.get("solver")
+    if s:
+        lines.append(f"| vectorized DKM, {s['points']} points (s) | {_fmt(s['vectorized (s)'])} | |")
+        lines.append(f"| DKM speed-up, vectorized vs per-point loop | {_fmt(s['solver speed-up'])}× | ≥ 100× |")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m ppps.bench", description="Benchmark of the study (prints figures).")
+    p.add_argument("--quick", action="store_true", help="skip the three builds")
+    a = p.parse_args(argv)
+    import platform
+
+    results = {"machine": {"cores": os.cpu_count(), "python": platform.python_version()}}
+    if not a.quick:
+        print("builds (scratch copy, no caches) ...", flush=True)
+        results["builds"] = measure_builds()
+    print("symbolic steps ...", flush=True)
+    results["symbolic"] = measure_symbolic()
+    print("direct-kinematics solver ...", flush=True)
+    results["solver"] = measure_solver()
+    table = markdown(results)
+    print()
+    print(table)
+    (ROOT / "_build").mkdir(exist_ok=True)
+    (ROOT / "_build" / "benchmark.json").write_text(json.dumps(results, indent=1, default=str) + "\n")
+    gen = ROOT / "book" / "_generated"
+    gen.mkdir(exist_ok=True)
+    (gen / "benchmark.md").write_text(
+        f"Measured by `python -m ppps.bench` on a machine with {os.cpu_count()} cores:\n\n" + table)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
