@@ -2,6 +2,7 @@ format: jb-book
 root: intro
 parts:
   - caption: The study
+    numbered: true
     chapters:
       - file: 01-geometry
       - file: 02-direct-kinematics

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from . import __version__
 from .paper import ITEMS, VERDICTS
+from .record import _escape_markdown
 
 __all__ = ["collect", "write_pages", "write_results", "ledger_markdown", "RESULTS_SCHEMA",
            "KEY_PACKAGES", "NOT_CHECKED"]
@@ -119,8 +120,8 @@ def ledger_markdown(entries: list[dict]) -> str:
     if remarks:
         for e in remarks:
             ev = "; ".join(f"{k}: {v}" for k, v in list(e["evidence"].items())[:4])
-            lines.append(f"- **{e['location']}** ({e['verdict']}): {e['remark'] or e['summary']}"
-                         + (f" *Evidence:* {ev}." if ev else "") + f" See {_link(e)}.")
+            lines.append(f"- **{e['location']}** ({e['verdict']}): {_escape_markdown(e['remark'] or e['summary'])}"
+                         + (f" *Evidence:* {_escape_markdown(ev)}." if ev else "") + f" See {_link(e)}.")
     else:
         lines.append("No remark was recorded.")
     lines.append("")

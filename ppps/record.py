@@ -30,6 +30,14 @@ def _jsonable(value):
     return str(value)
 
 
+def _escape_markdown(text: str) -> str:
+    """Escape Markdown emphasis outside ``$...$`` math (remarks often quote ``q2**2``)."""
+    parts = text.split("$")
+    for k in range(0, len(parts), 2):
+        parts[k] = parts[k].replace("\\", "\\\\").replace("*", "\\*").replace("_", "\\_")
+    return "$".join(parts)
+
+
 class _Shown:
     """What :func:`verdict` returns: shows one line in the page."""
 
@@ -43,7 +51,7 @@ class _Shown:
         if r.get("constant") is not None:
             text += f" (constant ${r['constant']}$)"
         if r.get("remark"):
-            text += f". {r['remark']}"
+            text += f". {_escape_markdown(r['remark'])}"
         return text
 
     def __repr__(self):
