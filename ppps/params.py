@@ -68,7 +68,6 @@ SPECIFICATIONS = {
     "map_resolution": (_integer(20, 1000), "an integer from 20 to 1000 (grid points per side of the solution map)"),
     "n_postures": (_integer(2, 24), "an integer from 2 to 24 (postures drawn in Figure 2)"),
     "animation_frames": (_integer(2, 120), "an integer from 2 to 120 (frames of the self-motion animation)"),
-    # chapter 03-parallel-singularities
     "resolution": (_integer(8, 400), "an integer from 8 to 400 (samples per surface parameter in plots)"),
 }
 
