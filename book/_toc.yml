@@ -10,6 +10,11 @@ parts:
         sections:
           - file: 03-parallel-singularities-legs90
       - file: 04-self-motion-orientations
+  - caption: Results
+    chapters:
+      - file: verification
   - caption: Back matter
     chapters:
+      - file: cite
+      - file: reproducibility
       - file: references

@@ -128,7 +128,7 @@ def cache_key(run: Run) -> str:
     h.update(json.dumps(run.parameters, sort_keys=True, default=str).encode())
     h.update(run.output.encode())
     for src in sorted((ROOT / "ppps").glob("*.py")):
-        if src.name in ("book.py", "bench.py"):
+        if src.name in ("book.py", "bench.py", "ledger.py"):  # the build tooling, not used by notebooks
             continue
         h.update(src.name.encode())
         h.update(src.read_bytes())

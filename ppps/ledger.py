@@ -23,7 +23,7 @@ __all__ = ["collect", "write_pages", "write_results", "ledger_markdown", "RESULT
 ROOT = Path(__file__).resolve().parent.parent
 BOOK = ROOT / "book"
 NOT_CHECKED = "not checked"
-MAX_INLINE_TEX = 400
+MAX_INLINE_TEX = 110
 KEY_PACKAGES = ("jupyter-book", "sphinx", "myst-nb", "sympy", "numpy", "matplotlib", "pandas",
                 "papermill", "python-flint", "sphinx-mathjax-offline")
 RESULTS_SCHEMA = Path(__file__).with_name("results.schema.json")
@@ -70,9 +70,24 @@ def _cell(text: str | None) -> str:
 
 
 def _math(tex: str | None) -> str:
+    """Inline math for a LaTeX string; plain words (no TeX markup) are shown as text."""
     if not tex:
         return "—"
+    if not any(c in tex for c in "\\^_="):
+        return _escape_markdown(tex)
     return "$" + tex.replace("\n", " ") + "$"
+
+
+def _short_evidence(evidence: dict, limit: int = 4, width: int = 90) -> str:
+    """The first few short, plain evidence entries (long expressions stay in results.json)."""
+    parts = []
+    for k, v in evidence.items():
+        text = str(v)
+        if len(text) <= width and "\\" not in text:
+            parts.append(f"{k}: {text}")
+        if len(parts) == limit:
+            break
+    return "; ".join(parts)
 
 
 def _link(entry) -> str:
@@ -108,7 +123,7 @@ def ledger_markdown(entries: list[dict]) -> str:
             if e["derived"] and len(e["derived"]) <= MAX_INLINE_TEX:
                 body.append("Derived: " + _math(e["derived"]))
             elif e["derived"]:
-                body.append("Derived: too long to show here; see the proof.")
+                body.append("Derived: too long for this table; see the proof.")
             if not body or kind != "equation":
                 body.insert(0, e["summary"] + ".")
             verdict = f"**{e['verdict']}**" + (f" (constant ${e['constant']}$)" if e["constant"] not in (None, "1") else "")
@@ -119,7 +134,7 @@ def ledger_markdown(entries: list[dict]) -> str:
     lines += ["(verification-errata)=", "## Remarks and errata", ""]
     if remarks:
         for e in remarks:
-            ev = "; ".join(f"{k}: {v}" for k, v in list(e["evidence"].items())[:4])
+            ev = _short_evidence(e["evidence"])
             lines.append(f"- **{e['location']}** ({e['verdict']}): {_escape_markdown(e['remark'] or e['summary'])}"
                          + (f" *Evidence:* {_escape_markdown(ev)}." if ev else "") + f" See {_link(e)}.")
     else:
