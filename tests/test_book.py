@@ -9,13 +9,6 @@ from ppps.book import HTML, ROOT, load_plan
 from ppps.paper import items_for
 
 
-@pytest.fixture(scope="session")
-def built_book():
-    proc = subprocess.run([sys.executable, "-m", "ppps.book"], cwd=ROOT, capture_output=True, text=True)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    return proc
-
-
 def test_book_builds_strictly(built_book):
     assert (HTML / "index.html").exists()
     assert "-W" in (ROOT / "ppps" / "book.py").read_text()

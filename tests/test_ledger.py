@@ -1,0 +1,75 @@
+"""The verification ledger, results.json, the reproducibility appendix and the citation files."""
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import jsonschema
+import pytest
+
+from ppps import ledger
+from ppps.book import BOOK, HTML, ROOT, load_plan
+from ppps.paper import ITEMS, VERDICTS
+
+
+@pytest.fixture(scope="module")
+def book(built_book):
+    return built_book
+
+
+def test_every_registry_item_is_in_the_ledger_with_a_verdict(book):
+    entries = ledger.collect(load_plan())
+    assert [e["id"] for e in entries] == [it.id for it in ITEMS]
+    unchecked = [e["id"] for e in entries if e["verdict"] == ledger.NOT_CHECKED]
+    assert not unchecked, unchecked
+    assert all(e["verdict"] in VERDICTS for e in entries)
+    assert all(e["anchor"] for e in entries), [e["id"] for e in entries if not e["anchor"]]
+    html = (HTML / "verification.html").read_text()
+    for it in ITEMS:
+        assert it.location.split(", ")[-1].replace("(", "").split()[0] in html
+
+
+def test_ledger_links_resolve_to_sections(book):
+    html = (HTML / "verification.html").read_text()
+    assert html.count('class="reference internal"') >= len(ITEMS)
+    assert "unchecked-" not in html
+
+
+def test_an_unchecked_item_breaks_the_strict_build_reference():
+    entry = dict(ledger.collect([])[0])
+    assert entry["verdict"] == ledger.NOT_CHECKED
+    text = ledger.ledger_markdown([entry])
+    assert f"<unchecked-{entry['id']}>" in text and "**not checked**" in text
+
+
+def test_results_json_validates_against_its_schema(book):
+    data = json.loads((HTML / "results.json").read_text())
+    schema = json.loads(ledger.RESULTS_SCHEMA.read_text())
+    jsonschema.validate(data, schema)
+    assert len(data["items"]) == len(ITEMS)
+    assert {r["run"] for r in data["runs"]} == {r.output for r in load_plan()}
+    assert all(r["seconds"] is not None for r in data["runs"])
+    assert data["packages"]["sympy"] and data["git"]["commit"]
+
+
+def test_reproducibility_appendix_lists_runs_and_versions(book):
+    html = (HTML / "reproducibility.html").read_text()
+    for r in load_plan():
+        assert r.output in html
+    assert "sympy" in html and "--only" in html and "git commit" in html
+
+
+def test_citation_cff_is_valid():
+    exe = Path(sys.executable).parent / "cffconvert"
+    proc = subprocess.run([str(exe), "--validate", "-i", str(ROOT / "CITATION.cff")], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    text = (ROOT / "CITATION.cff").read_text()
+    assert "Self-Motion of the 3-PPPS Parallel Robot with Delta-Shaped Base" in text
+    assert "doi:" not in text.lower()
+
+
+def test_how_to_cite_page_and_bibliography(book):
+    html = (HTML / "cite.html").read_text()
+    assert "1806.03951" in html and "CITATION.cff" in html
+    bib = (BOOK / "references.bib").read_text()
+    assert "chablat2018selfmotion" in bib
