@@ -218,6 +218,13 @@ def execute_run(run: Run) -> Outcome:
     return Outcome(run, True, seconds)
 
 
+def _last_seconds(run: Run) -> float:
+    try:
+        return float(json.loads(run.records.read_text()).get("seconds") or 0.0)
+    except (OSError, ValueError):
+        return 0.0
+
+
 def _execute_in_worker(run: Run) -> Outcome:
     return execute_run(run)
 
@@ -232,6 +239,8 @@ def execute_all(runs: list[Run], force: bool = False, jobs: int = 2) -> list[Out
         else:
             todo.append(run)
     if todo:
+        # longest first (by the last recorded execution time), so that two workers finish together
+        todo.sort(key=lambda r: -_last_seconds(r))
         with cf.ProcessPoolExecutor(max_workers=max(1, min(jobs, len(todo)))) as pool:
             futures = {pool.submit(_execute_in_worker, r): r for r in todo}
             for fut in cf.as_completed(futures):
