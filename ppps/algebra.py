@@ -10,7 +10,47 @@ import sympy as sp
 
 from . import symbols as S
 
-__all__ = ["unit_norm", "reduce_unit_norm", "is_zero", "proportionality", "rotation_defect"]
+__all__ = ["SQRT3", "lift_sqrt3", "sqrt3_as_symbol", "unit_norm", "reduce_unit_norm", "is_zero", "proportionality", "rotation_defect"]
+
+
+#: Stand-in for sqrt(3) in exact integer arithmetic (with the relation s**2 - 3 = 0).
+SQRT3 = sp.Symbol("s")
+
+
+def sqrt3_as_symbol(expr) -> sp.Expr:
+    """``expr`` expanded with every sqrt(3) written as :data:`SQRT3`.
+
+    Examples
+    --------
+    >>> sqrt3_as_symbol(sp.sqrt(3) * (S.x + sp.sqrt(3)))
+    s*x + 3
+    """
+    return sp.expand(sp.expand(expr).subs(sp.sqrt(3), SQRT3))
+
+
+def lift_sqrt3(polys) -> list:
+    """Replace sqrt(3) by :data:`SQRT3` and clear denominators (integer coefficients).
+
+    Raises
+    ------
+    ValueError
+        If a coefficient is irrational other than through sqrt(3).
+
+    Examples
+    --------
+    >>> lift_sqrt3([S.x * sp.sqrt(3) / 2 - 1])
+    [s*x - 2]
+    """
+    out = []
+    for p in polys:
+        e = sqrt3_as_symbol(sp.sympify(p))
+        num, _ = sp.fraction(sp.together(e))
+        num = sp.expand(num)
+        for c in sp.Poly(num, *sorted(num.free_symbols, key=str) or [SQRT3]).coeffs():
+            if not c.is_Rational:
+                raise ValueError(f"coefficient {c} of {p} is neither rational nor rational in sqrt(3)")
+        out.append(num)
+    return out
 
 
 def unit_norm() -> sp.Expr:

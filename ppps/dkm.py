@@ -26,9 +26,10 @@ import numpy as np
 import sympy as sp
 
 from . import symbols as S
+from .algebra import SQRT3, sqrt3_as_symbol
 from .design import Design
 from .geometry import leg_frame, platform_points, quaternion_from_matrix, rotation_matrix
-from .kinematics import inverse_kinematics
+from .kinematics import validate_real_mapping, inverse_kinematics
 
 __all__ = [
     "distance_equations", "dkm_polynomial", "monic_quadratic_resultant",
@@ -39,7 +40,6 @@ __all__ = [
 
 ACTUATED_NAMES = tuple(str(s) for s in S.actuated)
 #: Symbol standing for sqrt(3) while eliminating, so that arithmetic stays in ZZ[...].
-_SQRT3 = sp.Symbol("s_sqrt3", positive=True)
 
 
 def _check_design(design):
@@ -145,15 +145,10 @@ def _split_linear(poly, gens):
             sp.Poly.from_dict(zero or {(0,) * len(gens): 0}, *gens, domain=poly.domain))
 
 
-def _to_integer_ring(expr):
-    """Write sqrt(3) as the symbol s_sqrt3 (reduced later modulo s^2 - 3)."""
-    return sp.expand(sp.expand(expr).subs(sp.sqrt(3), _SQRT3))
-
-
 @functools.lru_cache(maxsize=None)
 def _dkm_poly(design):
-    eqs = [_to_integer_ring(e) for e in _distance_equations(design)]
-    gens = (S.rho2x, S.rho3x, S.rho1x) + S.actuated + (_SQRT3,)
+    eqs = [sqrt3_as_symbol(e) for e in _distance_equations(design)]
+    gens = (S.rho2x, S.rho3x, S.rho1x) + S.actuated + (SQRT3,)
     for e in eqs:
         bad = [c for c in sp.Poly(e, *gens).coeffs() if not c.is_Rational]
         if bad:
@@ -163,8 +158,8 @@ def _dkm_poly(design):
     e12, e13, e23 = (sp.Poly(e, *gens) for e in eqs)
 
     def reduce_sqrt3(poly):
-        order = (_SQRT3,) + gens[:-1]
-        return poly.reorder(*order).rem(sp.Poly(_SQRT3**2 - 3, *order)).reorder(*gens)
+        order = (SQRT3,) + gens[:-1]
+        return poly.reorder(*order).rem(sp.Poly(SQRT3**2 - 3, *order)).reorder(*gens)
     # eliminate rho2x from e12 and e23 (both monic quadratics in rho2x)
     r1 = monic_quadratic_resultant(e12, e23, S.rho2x)
     r1 = reduce_sqrt3(r1)
@@ -172,7 +167,7 @@ def _dkm_poly(design):
     r2 = monic_quadratic_resultant(e13, r1, S.rho3x)
     r2 = reduce_sqrt3(r2)
     # split by powers of rho1x and of s; rebuild each coefficient as A + sqrt(3) B
-    k1, ks = gens.index(S.rho1x), gens.index(_SQRT3)
+    k1, ks = gens.index(S.rho1x), gens.index(SQRT3)
     act = [gens.index(a) for a in S.actuated]
     parts = {}
     for monom, c in r2.terms():
@@ -243,31 +238,9 @@ def validate_actuated(actuated) -> dict:
     >>> validate_actuated(dict(rho1y=0))
     Traceback (most recent call last):
     ...
-    ValueError: actuated values need exactly the keys rho1y, rho1z, rho2y, rho2z, rho3y, rho3z; missing: rho1z, rho2y, rho2z, rho3y, rho3z
+    ValueError: the actuated values: exactly the keys rho1y, rho1z, rho2y, rho2z, rho3y, rho3z are expected; missing: rho1z, rho2y, rho2z, rho3y, rho3z
     """
-    if not hasattr(actuated, "keys"):
-        raise TypeError(f"actuated values are a dict with keys {', '.join(ACTUATED_NAMES)}; "
-                        f"got {type(actuated).__name__}")
-    given = {str(k): v for k, v in actuated.items()}
-    missing = [k for k in ACTUATED_NAMES if k not in given]
-    unknown = [k for k in given if k not in ACTUATED_NAMES]
-    if missing or unknown:
-        raise ValueError("actuated values need exactly the keys " + ", ".join(ACTUATED_NAMES)
-                         + (f"; missing: {', '.join(missing)}" if missing else "")
-                         + (f"; unknown: {', '.join(unknown)}" if unknown else ""))
-    out = {}
-    for k in ACTUATED_NAMES:
-        v = given[k]
-        if isinstance(v, bool) or not isinstance(v, (numbers.Real, sp.Basic, np.floating, np.integer)):
-            raise TypeError(f"actuated[{k!r}] must be a real number, got {v!r}")
-        try:
-            f = float(v)
-        except TypeError:
-            raise TypeError(f"actuated[{k!r}] must be a real number, got {v!r}") from None
-        if not math.isfinite(f):
-            raise ValueError(f"actuated[{k!r}] must be finite, got {v!r}")
-        out[k] = f
-    return out
+    return validate_real_mapping(actuated, ACTUATED_NAMES, "the actuated values", "actuated")
 
 
 @functools.lru_cache(maxsize=None)

@@ -8,7 +8,7 @@ be compared (tests) and timed against each other (:mod:`ppps.bench`):
 - det A of the parallel Jacobian (paper, Eq. (21));
 - the Groebner bases of the self-motion chapter (in :mod:`ppps.groebner`).
 
-sqrt(3) enters as the variable ``s`` (:data:`ppps.groebner.SQRT3`), reduced
+sqrt(3) enters as the variable ``s`` (:data:`ppps.algebra.SQRT3`), reduced
 modulo ``s**2 - 3``.
 """
 from __future__ import annotations
@@ -17,7 +17,7 @@ import sympy as sp
 
 from . import symbols as S
 from .design import Design
-from .groebner import SQRT3, lift_sqrt3
+from .algebra import SQRT3, sqrt3_as_symbol
 
 __all__ = ["to_flint", "from_flint", "reduce_sqrt3", "flint_dkm_resultant", "flint_det",
            "benchmark_steps"]
@@ -34,7 +34,7 @@ def to_flint(expr, gens, ctx=None):
     import flint
 
     ctx = ctx or _context(gens)
-    e = sp.expand(sp.sympify(expr).subs(sp.sqrt(3), SQRT3))
+    e = sqrt3_as_symbol(sp.sympify(expr))
     poly = sp.Poly(e, *gens)
     return ctx.from_dict({m: flint.fmpq(int(c.p), int(c.q)) for m, c in poly.terms()}) if not poly.is_zero \
         else ctx.from_dict({})

@@ -47,7 +47,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from . import symbols as S
-from .algebra import unit_norm
+from .algebra import SQRT3, lift_sqrt3, unit_norm
 from .design import Design
 from .kinematics import constraint_equations
 from .selfmotion import self_motion_conditions
@@ -68,8 +68,6 @@ ELIMINATED = tuple(S.actuated) + (S.x, S.y, S.z, S.q1)
 KEPT = (S.q2, S.q3, S.q4)
 #: The lex order of the elimination, greatest first.
 ELIMINATION_ORDER = ELIMINATED + KEPT
-#: Stand-in for sqrt(3) in the integer engines (with the relation s**2 - 3).
-SQRT3 = sp.Symbol("s")
 #: The Groebner engines this module knows.
 ENGINES = ("sympy", "flint", "singular")
 
@@ -172,31 +170,6 @@ def available_engines() -> tuple:
     if shutil.which("Singular"):
         out.append("singular")
     return tuple(out)
-
-
-def lift_sqrt3(polys) -> list:
-    """Replace sqrt(3) by :data:`SQRT3` and clear denominators (integer coefficients).
-
-    Raises
-    ------
-    ValueError
-        If a coefficient is irrational other than through sqrt(3).
-
-    Examples
-    --------
-    >>> lift_sqrt3([S.x * sp.sqrt(3) / 2 - 1])
-    [s*x - 2]
-    """
-    out = []
-    for p in polys:
-        e = sp.expand(sp.sympify(p).subs(sp.sqrt(3), SQRT3))
-        num, _ = sp.fraction(sp.together(e))
-        num = sp.expand(num)
-        for c in sp.Poly(num, *sorted(num.free_symbols, key=str) or [SQRT3]).coeffs():
-            if not c.is_Rational:
-                raise ValueError(f"coefficient {c} of {p} is neither rational nor rational in sqrt(3)")
-        out.append(num)
-    return out
 
 
 def _monic(exprs, gens, order):

@@ -20,7 +20,7 @@ from .geometry import vertices_in_leg_frames
 
 __all__ = [
     "UNIT_TOLERANCE", "constraint_equations", "passive_joint_expressions",
-    "inverse_kinematics", "home_pose", "validate_pose", "random_poses", "constraint_residuals",
+    "inverse_kinematics", "home_pose", "validate_pose", "validate_real_mapping", "random_poses", "constraint_residuals",
 ]
 
 #: Largest accepted deviation | |q|^2 - 1 | for a numeric pose.
@@ -73,6 +73,44 @@ def _joint_function(design: Design):
     return sp.lambdify(S.pose, exprs, "numpy")
 
 
+def validate_real_mapping(values, names, what: str, label: str) -> dict:
+    """Check a mapping of exactly ``names`` to finite real numbers; return ``{name: float}``.
+
+    ``what`` names the mapping in messages ("a pose"), ``label`` prefixes a
+    bad entry ("pose['x']").
+
+    Raises
+    ------
+    TypeError
+        If ``values`` is not a mapping or a value is not a real number.
+    ValueError
+        On missing or unknown keys, or non-finite values.
+    """
+    if not hasattr(values, "keys"):
+        raise TypeError(f"{what} is a dict with keys {', '.join(names)}; got {type(values).__name__}")
+    given = {str(k): v for k, v in values.items()}
+    missing = [k for k in names if k not in given]
+    unknown = [k for k in given if k not in names]
+    if missing or unknown:
+        raise ValueError(
+            f"{what}: exactly the keys " + ", ".join(names) + " are expected"
+            + (f"; missing: {', '.join(missing)}" if missing else "")
+            + (f"; unknown: {', '.join(unknown)}" if unknown else ""))
+    out = {}
+    for k in names:
+        v = given[k]
+        if isinstance(v, bool) or not isinstance(v, (numbers.Real, sp.Basic, np.floating, np.integer)):
+            raise TypeError(f"{label}[{k!r}] must be a real number, got {v!r}")
+        try:
+            f = float(v)
+        except TypeError:
+            raise TypeError(f"{label}[{k!r}] must be a real number, got {v!r}") from None
+        if not math.isfinite(f):
+            raise ValueError(f"{label}[{k!r}] must be finite, got {v!r}")
+        out[k] = f
+    return out
+
+
 def validate_pose(pose) -> dict:
     """Check a numeric pose and return it as ``{name: float}``.
 
@@ -85,28 +123,7 @@ def validate_pose(pose) -> dict:
         quaternion whose squared norm differs from one by more than
         :data:`UNIT_TOLERANCE`.
     """
-    if not hasattr(pose, "keys"):
-        raise TypeError(f"a pose is a dict with keys {', '.join(_POSE_KEYS)}; got {type(pose).__name__}")
-    given = {str(k): v for k, v in pose.items()}
-    missing = [k for k in _POSE_KEYS if k not in given]
-    unknown = [k for k in given if k not in _POSE_KEYS]
-    if missing or unknown:
-        raise ValueError(
-            "a pose has exactly the keys " + ", ".join(_POSE_KEYS)
-            + (f"; missing: {', '.join(missing)}" if missing else "")
-            + (f"; unknown: {', '.join(unknown)}" if unknown else ""))
-    out = {}
-    for k in _POSE_KEYS:
-        v = given[k]
-        if isinstance(v, bool) or not isinstance(v, (numbers.Real, sp.Basic, np.floating, np.integer)):
-            raise TypeError(f"pose[{k!r}] must be a real number, got {v!r}")
-        try:
-            f = float(v)
-        except TypeError:
-            raise TypeError(f"pose[{k!r}] must be a real number, got {v!r}") from None
-        if not math.isfinite(f):
-            raise ValueError(f"pose[{k!r}] must be finite, got {v!r}")
-        out[k] = f
+    out = validate_real_mapping(pose, _POSE_KEYS, "a pose", "pose")
     norm2 = sum(out[k] ** 2 for k in ("q1", "q2", "q3", "q4"))
     if abs(norm2 - 1) > UNIT_TOLERANCE:
         raise ValueError(

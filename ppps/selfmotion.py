@@ -174,7 +174,7 @@ def self_motion_conditions(design: Design) -> list:
 # ---------------------------------------------------------------------------
 # The complete solution set at exact actuated values (Groebner splitting)
 # ---------------------------------------------------------------------------
-from .dkm import _SQRT3 as _S3  # noqa: E402  (sqrt(3) as a variable, shared with the elimination)
+from .algebra import SQRT3 as _S3  # noqa: E402  (sqrt(3) as a variable, shared with the elimination)
 
 
 def _to_s(expr):
