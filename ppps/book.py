@@ -129,7 +129,7 @@ def cache_key(run: Run) -> str:
     h.update(json.dumps(run.parameters, sort_keys=True, default=str).encode())
     h.update(run.output.encode())
     for src in sorted((ROOT / "ppps").glob("*.py")):
-        if src.name in ("book.py", "bench.py", "sphinx_offline.py"):
+        if src.name in ("book.py", "bench.py", "ledger.py", "sphinx_offline.py"):  # build tooling, not used by notebooks
             continue
         h.update(src.name.encode())
         h.update(src.read_bytes())
@@ -254,6 +254,13 @@ def execute_run(run: Run) -> Outcome:
     return Outcome(run, True, seconds)
 
 
+def _last_seconds(run: Run) -> float:
+    try:
+        return float(json.loads(run.records.read_text()).get("seconds") or 0.0)
+    except (OSError, ValueError):
+        return 0.0
+
+
 def _execute_in_worker(run: Run) -> Outcome:
     return execute_run(run)
 
@@ -268,6 +275,8 @@ def execute_all(runs: list[Run], force: bool = False, jobs: int = 2) -> list[Out
         else:
             todo.append(run)
     if todo:
+        # longest first (by the last recorded execution time), so that two workers finish together
+        todo.sort(key=lambda r: -_last_seconds(r))
         with cf.ProcessPoolExecutor(max_workers=max(1, min(jobs, len(todo)))) as pool:
             futures = {pool.submit(_execute_in_worker, r): r for r in todo}
             for fut in cf.as_completed(futures):
@@ -304,8 +313,26 @@ def _source_date_epoch() -> str:
     return "1528761600"
 
 
-def build_html() -> tuple[bool, str]:
-    """Strict Sphinx build into the staging folder; on success replace ``_build/html``."""
+def html_key() -> str:
+    """Hash of every input of the HTML build: book sources, executed notebooks, configuration."""
+    h = hashlib.sha256()
+    files = [ROOT / "_config.yml", ROOT / "ppps" / "sphinx_offline.py"] + sorted(p for p in BOOK.rglob("*") if p.is_file() and ".ipynb_checkpoints" not in p.parts)
+    for f in files:
+        h.update(str(f.relative_to(ROOT)).encode())
+        h.update(f.read_bytes())
+    h.update(_environment_digest().encode())
+    return h.hexdigest()
+
+
+def build_html(force: bool = False) -> tuple[bool, str]:
+    """Strict Sphinx build into the staging folder; on success replace ``_build/html``.
+
+    Skipped when the HTML of the same inputs (see :func:`html_key`) is already in ``_build/html``.
+    """
+    key = html_key()
+    key_file = HTML / ".ppps-html-key"
+    if not force and key_file.exists() and key_file.read_text() == key and (HTML / "index.html").exists():
+        return True, "unchanged"
     STAGING.mkdir(parents=True, exist_ok=True)
     cmd = [str(Path(sys.executable).parent / "jupyter-book"), "build", str(BOOK), "--path-output", str(STAGING),
            "-W", "-n", "--keep-going", "--all"]
@@ -322,6 +349,7 @@ def build_html() -> tuple[bool, str]:
         shutil.rmtree(tmp)
     shutil.copytree(staged, tmp)
     _after_html(tmp)
+    (tmp / ".ppps-html-key").write_text(key)
     old = BUILD / ".html-old"
     if HTML.exists():
         HTML.rename(old)
@@ -381,7 +409,11 @@ def build(force: bool = False, html: bool = True, only: list[str] | None = None,
         return 1
     _generate_pages(runs, outcomes)
     t1 = time.perf_counter()
-    ok, problems = build_html()
+    ok, problems = build_html(force=force)
+    if ok and problems == "unchanged":
+        print(f"HTML unchanged (same inputs as the last build); total {time.perf_counter() - t0:.1f}s: "
+              f"{HTML.relative_to(ROOT)}/index.html", flush=True)
+        return 0
     if not ok:
         print("error: the strict book build failed (warnings are errors):", file=sys.stderr)
         print(problems, file=sys.stderr)

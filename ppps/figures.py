@@ -18,6 +18,9 @@ from .geometry import base_points, leg_frame, platform_points, rotation_matrix  
 from .kinematics import inverse_kinematics, validate_pose  # noqa: E402
 
 __all__ = ["STYLE", "COLORS", "apply_style", "publish", "robot_figure", "draw_robot", "draw_platform"]
+__all__ += ["cardanic_figure", "cardanic_animation", "animation_html", "solution_map_figure", "perturbation_figure"]
+__all__ += ["self_motion_locus_figure"]
+__all__ += ["singularity_surfaces_figure", "singular_poses_figure", "sigma_min_scan_figure"]
 
 COLORS = {
     "actuated": "#1f5fbf",
@@ -163,4 +166,490 @@ def robot_figure(design: Design, pose, *, title=None, elev=24, azim=-72):
     if title:
         ax.set_title(title)
     fig.subplots_adjust(left=0.0, right=1.0, bottom=0.02, top=0.98)
+    return fig
+
+
+# ---------------------------------------------------------------------------
+# Chapter 02: direct kinematics and the Cardanic self-motion
+# ---------------------------------------------------------------------------
+def _triangle(design: Design, pose):
+    p = validate_pose(pose)
+    R = rotation_matrix((p["q1"], p["q2"], p["q3"], p["q4"]))
+    P = np.array([p["x"], p["y"], p["z"]])
+    return np.array([R @ _np(V) + P for V in platform_points(design)])
+
+
+def _circle_xy(centre, radius, n=200):
+    t = np.linspace(0, 2 * np.pi, n)
+    return centre[0] + radius * np.cos(t), centre[1] + radius * np.sin(t)
+
+
+def _plan_view(ax, design, poses, axes_lines, circles, highlight=None, extra=None, reach=1.6):
+    """Plan view of postures on a 2-D axis (shared by Figure 2 and its animation)."""
+    for k, (point, direction) in enumerate(axes_lines, start=1):
+        seg = np.array([point - reach * direction, point + reach * direction])
+        ax.plot(seg[:, 0], seg[:, 1], color=COLORS["passive"], lw=1.2, ls="--",
+                label="passive joint axes" if k == 1 else None)
+    styles = {"centre path": dict(color=COLORS["accent"], lw=1.4),
+              "fixed centrode": dict(color=COLORS["base"], lw=1.0, ls=":"),
+              "rolling circle": dict(color=COLORS["actuated"], lw=1.4, ls="-.")}
+    for name, (centre, radius) in circles.items():
+        xs, ys = _circle_xy(centre, radius)
+        ax.plot(xs, ys, label=name, **styles.get(name, {}))
+    n = len(poses)
+    for j, pose in enumerate(poses):
+        C = _triangle(design, pose)
+        strong = highlight is None or j == highlight
+        ax.fill(C[:, 0], C[:, 1], facecolor=COLORS["platform_face"], alpha=0.5 if strong else 0.12,
+                edgecolor=COLORS["platform"], lw=2.0 if strong else 0.8,
+                label=("platform postures (numbered)" if j == 0 and highlight is None else
+                       ("platform" if strong and highlight is not None else None)))
+        ax.plot(C[0, 0], C[0, 1], "o", ms=4 if strong else 2.5, color=COLORS["platform"])
+        if highlight is None and n > 1:
+            g = C.mean(axis=0)
+            ax.text(g[0], g[1], str(j + 1), ha="center", va="center", fontsize=9, color=COLORS["platform"],
+                    fontweight="bold")
+    if extra is not None:
+        C = _triangle(design, extra)
+        ax.fill(C[:, 0], C[:, 1], facecolor="none", edgecolor="black", lw=1.2, ls=(0, (4, 2)),
+                label="home pose of Figure 1 (isolated)")
+    ax.set_aspect("equal")
+    ax.set_xlabel("$x$")
+    ax.set_ylabel("$y$")
+
+
+def cardanic_figure(design: Design, poses, axes_lines, circles, *, home=None, elev=30, azim=-60):
+    """Figure 2 regenerated: postures of the Cardanic self-motion, plan view and 3-D.
+
+    Parameters
+    ----------
+    poses : list of pose dicts along the motion
+    axes_lines : list of (point, direction) arrays, the passive joint axes in the plane of motion
+    circles : dict name -> (centre (2,), radius): e.g. "centre path", "fixed centrode", "rolling circle"
+    home : pose dict, optional; drawn dashed in the plan view for comparison
+    """
+    fig = plt.figure(figsize=(7.0, 10.0))
+    gs = fig.add_gridspec(2, 1, height_ratios=[1.35, 1.0], hspace=0.42)
+    ax = fig.add_subplot(gs[0])
+    _plan_view(ax, design, poses, [(np.asarray(p, float), np.asarray(d, float)) for p, d in axes_lines],
+               circles, extra=home)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2, frameon=False)
+    ax.set_title("plan view")
+    ax3 = fig.add_subplot(gs[1], projection="3d")
+    A = np.array([_np(a) for a in base_points(design)])
+    ax3.plot(*np.vstack([A, A[:1]]).T, color=COLORS["base"], lw=1.0, ls=":")
+    ax3.scatter(*A.T, s=30, marker="^", color=COLORS["base"], depthshade=False)
+    for point, direction in axes_lines:
+        point, direction = np.asarray(point, float), np.asarray(direction, float)
+        seg = np.array([point - 1.6 * direction, point + 1.6 * direction])
+        ax3.plot(*seg.T, color=COLORS["passive"], lw=1.2, ls="--")
+    for j, pose in enumerate(poses):
+        draw_platform(ax3, design, pose, labels=False, alpha=0.35, linewidth=1.2)
+    for name, (centre, radius) in circles.items():
+        xs, ys = _circle_xy(centre, radius)
+        z0 = float(validate_pose(poses[0])["z"])
+        ax3.plot(xs, ys, np.full_like(xs, z0), lw=1.0,
+                 color={"centre path": COLORS["accent"], "rolling circle": COLORS["actuated"]}.get(name, COLORS["base"]))
+    r = float(design.base_radius) * 1.05
+    ax3.set_xlim(-r, r)
+    ax3.set_ylim(-r, r)
+    ax3.set_zlim(-0.5, 0.5)
+    ax3.set_zticks([-0.5, 0, 0.5])
+    ax3.set_box_aspect((1, 1, 0.3))
+    ax3.set_xlabel("$x$")
+    ax3.set_ylabel("$y$")
+    ax3.set_zlabel("$z$")
+    ax3.view_init(elev=elev, azim=azim)
+    ax3.set_title("3-D view, with the leg origins $A_1, A_2, A_3$")
+    fig.subplots_adjust(left=0.1, right=0.95, top=0.97, bottom=0.01)
+    return fig
+
+
+def cardanic_animation(design: Design, poses, axes_lines, circles_per_frame, *, dpi=60):
+    """An animation (plan view) of the Cardanic self-motion, one frame per pose.
+
+    ``circles_per_frame`` is a list (one per pose) of dicts as in :func:`cardanic_figure`
+    (the rolling circle moves with the platform).  Returns a
+    ``matplotlib.animation.FuncAnimation``; call ``.to_jshtml()`` for a page that
+    plays offline.
+    """
+    from matplotlib.animation import FuncAnimation
+    fig, ax = plt.subplots(figsize=(3.6, 3.6), dpi=dpi)
+    lines = [(np.asarray(p, float), np.asarray(d, float)) for p, d in axes_lines]
+    everything = np.array([_triangle(design, p)[:, :2] for p in poses]).reshape(-1, 2)
+    lo, hi = everything.min(axis=0) - 0.5, everything.max(axis=0) + 0.5
+
+    def frame(j):
+        ax.clear()
+        _plan_view(ax, design, [poses[j]], lines, circles_per_frame[j], highlight=0)
+        ax.set_xlim(lo[0], hi[0])
+        ax.set_ylim(lo[1], hi[1])
+        ax.set_title(f"frame {j + 1}/{len(poses)}", fontsize=9)
+        return []
+
+    fig.subplots_adjust(left=0.2, bottom=0.16, right=0.97, top=0.9)
+    anim = FuncAnimation(fig, frame, frames=len(poses), interval=120, blit=False)
+    plt.close(fig)
+    return anim
+
+
+def solution_map_figure(panels):
+    """Maps of the number of real DKM solutions over 2-D slices of the actuated space.
+
+    Parameters
+    ----------
+    panels : list of dict
+        Each with ``u``, ``v`` (1-D grids), ``counts`` (2-D int array, shape (len(v), len(u)),
+        -1 = self-motion), ``xlabel``, ``ylabel``, ``title``, and ``locus``: a list of
+        (xs, ys) curves or single points where the slice meets the self-motion locus.
+    """
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+    values = [-1, 0, 1, 2, 3, 4]
+    cmap = ListedColormap(["#000000", "#f2f2f2", "#c6dbef", "#6baed6", "#fdae6b", "#2171b5"])
+    norm = BoundaryNorm([v - 0.5 for v in values] + [4.5], cmap.N)
+    fig, axs = plt.subplots(1, len(panels), figsize=(7.0, 3.6), squeeze=False, layout="constrained")
+    present = set()
+    for ax, p in zip(axs[0], panels):
+        u, v = np.asarray(p["u"]), np.asarray(p["v"])
+        present |= {int(c) for c in np.unique(p["counts"])}
+        im = ax.pcolormesh(u, v, p["counts"], cmap=cmap, norm=norm, shading="nearest", rasterized=True)
+        for k, (xs, ys) in enumerate(p["locus"]):
+            xs, ys = np.atleast_1d(xs), np.atleast_1d(ys)
+            style = dict(color=COLORS["accent"], lw=2.2) if xs.size > 1 else dict(color=COLORS["accent"],
+                                                                                   marker="*", ms=13, ls="none")
+            ax.plot(xs, ys, label="self-motion locus" if k == 0 else None, **style)
+        ax.set_xlabel(p["xlabel"])
+        ax.set_ylabel(p["ylabel"])
+        ax.set_title(p["title"], fontsize=10)
+        ax.legend(loc="lower left", fontsize=8, framealpha=0.9)
+    present |= {-1}
+    cb = fig.colorbar(im, ax=axs[0].tolist(), ticks=values, shrink=0.9)
+    cb.ax.set_yticklabels(["self-motion" if v == -1 else (str(v) if v in present else "") for v in values])
+    cb.set_label("real assembly modes")
+    return fig
+
+
+def perturbation_figure(studies):
+    """What a numerical solver sees near the self-motion, for several perturbation directions.
+
+    Parameters
+    ----------
+    studies : dict label -> list of records from :func:`ppps.dkm.perturbation_study`
+        (eps > 0 only).  Three panels: number of real modes, largest condition number
+        of the actuated Jacobian, and the real parts of the DKM polynomial's roots in rho_1x.
+    """
+    fig, axs = plt.subplots(3, 1, figsize=(7.0, 8.6), sharex=True)
+    markers = ["o", "s", "^", "D"]
+    for k, (label, recs) in enumerate(studies.items()):
+        eps = np.array([r["eps"] for r in recs])
+        m = markers[k % len(markers)]
+        flagged = np.array([r["positive_dimensional"] for r in recs])
+        counts = np.array([r["count"] for r in recs], dtype=float)
+        real_roots = np.array([np.sum(np.abs(np.imag(r["roots"])) < 1e-8 * (1 + np.abs(r["roots"]))) for r in recs])
+        shift = 0.08 * (k - 1)
+        axs[0].semilogx(eps, np.where(flagged, 5.0, counts) + shift, marker=m, ms=5, lw=1, color=f"C{k}",
+                        label=label + " (closed form)")
+        axs[0].semilogx(eps, real_roots + shift, marker=m, ms=4, lw=0.8, ls=":", mfc="none", color=f"C{k}",
+                        label="real roots of the polynomial" if k == 0 else None)
+        conds = [max(r["conditions"]) if r["conditions"] else np.nan for r in recs]
+        axs[1].loglog(eps, np.where(flagged, np.nan, conds), marker=m, ms=4, lw=1, label=label)
+        for j, r in enumerate(recs):
+            real = np.real(r["roots"][np.abs(np.imag(r["roots"])) < 1e-8 * (1 + np.abs(r["roots"]))])
+            axs[2].semilogx(np.full(real.shape, r["eps"]), real + shift / 4, ls="none", marker=m, ms=4,
+                            color=f"C{k}", label=label if j == 0 else None)
+    axs[0].set_ylabel("number of solutions")
+    axs[0].set_yticks([0, 1, 2, 3, 4, 5])
+    axs[0].set_yticklabels(["0", "1", "2", "3", "4", "self-motion\nreported"])
+    axs[0].set_ylim(-0.3, 5.6)
+    axs[1].set_ylabel("largest cond(J)")
+    axs[2].set_ylabel(r"real roots $\rho_{1x}$")
+    axs[2].set_xlabel(r"distance $\varepsilon$ from the self-motion conditions")
+    for ax in axs:
+        ax.grid(True, which="major", alpha=0.3)
+    axs[0].legend(fontsize=7.5, loc="lower left", ncol=1, framealpha=0.9)
+    fig.tight_layout()
+    return fig
+
+
+def animation_html(anim, frame_format: str = "png") -> str:
+    """The animation as self-contained HTML/JavaScript (frames embedded; plays without a network)."""
+    if frame_format not in ("png", "jpeg"):
+        raise ValueError(f"frame_format must be 'png' or 'jpeg', got {frame_format!r}")
+    with matplotlib.rc_context({"animation.frame_format": frame_format}):
+        return anim.to_jshtml(default_mode="loop", embed_frames=True)
+
+
+# ---------------------------------------------------------------------------
+# Figure 4: where the self-motions live, in (q2, q3, q4)
+# ---------------------------------------------------------------------------
+def _revolution_profile(surface, q4_values):
+    """Radii r >= 0 with surface(r, 0, q4) = 0, for a surface of revolution about the q4 axis.
+
+    The surface is read as a polynomial in w = q2^2 + q3^2 and q4; for each q4
+    the real roots w >= 0 give r = sqrt(w).  Returns a list of (q4, r) arrays,
+    one per branch, clipped to the unit ball.
+    """
+    import sympy as sp
+    from . import symbols as S
+    w = sp.Symbol("w", nonnegative=True)
+    f = sp.expand(sp.sympify(surface))
+    if f.free_symbols - {S.q2, S.q3, S.q4}:
+        raise ValueError(f"a surface of Figure 4 must be a polynomial in q2, q3, q4; got {f}")
+    in_w = sp.expand(f.subs({S.q3: 0}).subs(S.q2, sp.sqrt(w)))
+    if in_w.has(sp.sqrt(w)) or sp.expand(in_w.subs(w, S.q2**2 + S.q3**2) - f) != 0:
+        raise ValueError(f"{f} is not a surface of revolution about the q4 axis")
+    poly = sp.Poly(in_w, w)
+    coeffs = [sp.lambdify(S.q4, c, "numpy") for c in poly.all_coeffs()]
+    branches = {}
+    for q4 in q4_values:
+        roots = np.roots([float(c(q4)) for c in coeffs]) if poly.degree() > 0 else []
+        good = sorted(x.real for x in roots if abs(x.imag) < 1e-9 and x.real >= -1e-12
+                      and x.real + q4**2 <= 1 + 1e-9)
+        for k, w_value in enumerate(good):
+            branches.setdefault(k, []).append((q4, np.sqrt(max(w_value, 0.0))))
+    return [np.array(v) for v in branches.values() if len(v) > 1]
+
+
+def _crossings(pts):
+    """Points of a sampled closed curve where q3 changes sign (its trace on the plane q3 = 0)."""
+    out = []
+    for a, b in zip(pts, np.roll(pts, -1, axis=0)):
+        if a[1] == 0:
+            out.append(a)
+        elif a[1] * b[1] < 0:
+            s = a[1] / (a[1] - b[1])
+            out.append(a + s * (b - a))
+    return np.array(out).reshape(-1, 3)
+
+
+def self_motion_locus_figure(curves, points, surfaces, *, elev=22, azim=-58):
+    """The self-motion orientations in (q2, q3, q4) with the singularity surfaces (paper's Figure 4).
+
+    Left: a 3-D view inside the unit ball of (q2, q3, q4) (unit quaternions
+    with q1 >= 0), with the unit sphere as a light wireframe.  Right: the
+    section by the plane q3 = 0, where tangencies show as touching curves.
+
+    Parameters
+    ----------
+    curves : list of (label, array of shape (n, 3))
+        Sampled curves of the locus (e.g. the circle), in (q2, q3, q4).
+    points : list of (label, (q2, q3, q4))
+        Isolated points of the locus.
+    surfaces : list of (label, SymPy polynomial in q2, q3, q4)
+        Surfaces of revolution about the q4 axis (the singularity surfaces),
+        drawn inside the unit ball.
+
+    Examples
+    --------
+    >>> from ppps import symbols as S
+    >>> t = np.linspace(0, 2 * np.pi, 50)
+    >>> fig = self_motion_locus_figure([("circle", np.c_[np.cos(t), np.sin(t), 0 * t])],
+    ...     [("origin", (0, 0, 0))], [("ellipsoid", S.q2**2 + S.q3**2 + 2*S.q4**2 - 1)])
+    >>> len(fig.axes)
+    2
+    """
+    from matplotlib.lines import Line2D
+    fig = plt.figure(figsize=(7.0, 4.8))
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    sec = fig.add_subplot(1, 2, 2)
+    colors = [COLORS["surface_a"], COLORS["surface_b"], "#9467bd", "#8c564b"]
+    q4_grid = np.linspace(-1, 1, 2001)
+    theta = np.linspace(0, 2 * np.pi, 61)
+    # unit sphere
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 25), np.linspace(0, np.pi, 13))
+    ax.plot_wireframe(np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v), color="#b0b0b0",
+                      linewidth=0.4, alpha=0.6)
+    tt = np.linspace(0, 2 * np.pi, 400)
+    sec.plot(np.cos(tt), np.sin(tt), color="#808080", linewidth=1.0, linestyle="--")
+    handles = [Line2D([], [], color="#808080", linestyle="--", label="unit sphere ($q_1 = 0$)")]
+    for k, (label, f) in enumerate(surfaces):
+        c = colors[k % len(colors)]
+        for br in _revolution_profile(f, q4_grid):
+            q4s, rs = br[:, 0], br[:, 1]
+            T, Q4 = np.meshgrid(theta, q4s)
+            R = np.repeat(rs[:, None], len(theta), axis=1)
+            ax.plot_surface(R * np.cos(T), R * np.sin(T), Q4, color=c, alpha=0.28, linewidth=0,
+                            shade=False, rstride=8, cstride=2)
+            for sign in (1, -1):
+                sec.plot(sign * rs, q4s, color=c, linewidth=1.8)
+        handles.append(Line2D([], [], color=c, linewidth=1.8, label=label))
+    for label, pts in curves:
+        pts = np.asarray(pts, dtype=float)
+        ax.plot(*pts.T, color=COLORS["accent"], linewidth=3.0, zorder=10)
+        cut = _crossings(pts)
+        sec.scatter(cut[:, 0], cut[:, 2], s=70, color=COLORS["accent"], zorder=10)
+        handles.append(Line2D([], [], color=COLORS["accent"], linewidth=3.0, marker="o", label=label))
+    markers = ["s", "D", "^", "v", "P"]
+    for k, (label, p) in enumerate(points):
+        p = np.asarray(p, dtype=float)
+        m = markers[k % len(markers)]
+        ax.scatter(*p, s=45, color="black", marker=m, depthshade=False, zorder=11)
+        if abs(p[1]) < 1e-9:
+            sec.scatter(p[0], p[2], s=45, color="black", marker=m, zorder=11)
+        handles.append(Line2D([], [], color="black", marker=m, linestyle="none", label=label))
+    ax.set_xlabel("$q_2$", labelpad=-6)
+    ax.set_ylabel("$q_3$", labelpad=-6)
+    ax.set_zlabel("$q_4$", labelpad=-6)
+    for setter in (ax.set_xticks, ax.set_yticks, ax.set_zticks):
+        setter([-1, 0, 1])
+    ax.tick_params(pad=-2, labelsize=8)
+    ax.set_box_aspect((1, 1, 1))
+    ax.view_init(elev=elev, azim=azim)
+    ax.set_title("quaternion ball ($q_1 \\geq 0$)", fontsize=10)
+    sec.set_aspect("equal")
+    sec.set_xlim(-1.15, 1.15)
+    sec.set_ylim(-1.15, 1.15)
+    sec.set_xlabel("$q_2$")
+    sec.set_ylabel("$q_4$")
+    sec.set_title("section $q_3 = 0$", fontsize=10)
+    sec.grid(True, linewidth=0.3, alpha=0.5)
+    fig.legend(handles=handles, loc="lower center", ncol=2, frameon=False, fontsize=8.5)
+    fig.subplots_adjust(left=0.0, right=0.98, bottom=0.27, top=0.94, wspace=0.3)
+    return fig
+
+
+# ---------------------------------------------------------------------------
+# Parallel singularities (paper, section 3, Figure 3).
+# ---------------------------------------------------------------------------
+
+def singularity_surfaces_figure(surfaces, labels, *, resolution=60, elev=22, azim=-58, title=None):
+    """The singularity surfaces in (q2, q3, q4) inside the unit ball (regenerates the paper's Figure 3).
+
+    Parameters
+    ----------
+    surfaces : list of SymPy quadrics in q2, q3, q4 (from ``ppps.singularity_surfaces``)
+    labels : list of str, one legend entry per surface
+    resolution : int, samples per surface parameter
+
+    Examples
+    --------
+    >>> from ppps import paper_design, singularity_surfaces
+    >>> fig = singularity_surfaces_figure(singularity_surfaces(paper_design()), ["a", "b"], resolution=12)
+    >>> fig.axes[0].get_xlabel()
+    '$q_2$'
+    """
+    from matplotlib.patches import Patch
+    from .singularity import surface_mesh
+
+    if len(labels) != len(surfaces):
+        raise ValueError(f"need one label per surface: {len(surfaces)} surfaces, {len(labels)} labels")
+    palette = [COLORS["surface_a"], COLORS["surface_b"], COLORS["accent"], COLORS["passive"]]
+    fig = plt.figure(figsize=(7.0, 6.0))
+    ax = fig.add_subplot(projection="3d")
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 37), np.linspace(0, np.pi, 19))
+    ax.plot_wireframe(np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v), color="0.75", linewidth=0.4,
+                      rstride=2, cstride=2)
+    handles = []
+    for k, (f, label) in enumerate(zip(surfaces, labels)):
+        color = palette[k % len(palette)]
+        X, Y, Z = surface_mesh(f, resolution)
+        ax.plot_surface(X, Y, Z, color=color, alpha=0.32, linewidth=0.25, edgecolor=color, shade=True,
+                        rstride=max(1, resolution // 20), cstride=max(1, resolution // 20))
+        handles.append(Patch(facecolor=color, edgecolor=color, alpha=0.6, label=label))
+    handles.append(Patch(facecolor="white", edgecolor="0.6", label="unit sphere $q_2^2+q_3^2+q_4^2=1$"))
+    ax.set_xlim(-1, 1)
+    ax.set_ylim(-1, 1)
+    ax.set_zlim(-1, 1)
+    ax.set_box_aspect((1, 1, 1))
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_ticks([-1, -0.5, 0, 0.5, 1])
+    ax.set_xlabel("$q_2$")
+    ax.set_ylabel("$q_3$")
+    ax.set_zlabel("$q_4$")
+    ax.view_init(elev=elev, azim=azim)
+    ax.legend(handles=handles, loc="upper left", frameon=False)
+    if title:
+        ax.set_title(title)
+    fig.subplots_adjust(left=0.0, right=0.95, bottom=0.02, top=0.97)
+    return fig
+
+
+def singular_poses_figure(design: Design, poses, titles):
+    """The robot at one singular pose per family: 3-D view (top row) and plan view (bottom row).
+
+    The plan view draws, through each vertex C_i, the line of the horizontal
+    constraint that leg i puts on the platform (its actuated y direction).
+
+    Examples
+    --------
+    >>> from ppps import paper_design, home_pose
+    >>> pose = {k: float(v) for k, v in home_pose(paper_design()).items()}
+    >>> len(singular_poses_figure(paper_design(), [pose], ["home"]).axes)
+    2
+    """
+    if len(poses) != len(titles) or not poses:
+        raise ValueError("need one title per pose, and at least one pose")
+    n = len(poses)
+    fig = plt.figure(figsize=(7.0, 6.8))
+    grid = fig.add_gridspec(2, n, height_ratios=[1.25, 1.0])
+    r = float(design.base_radius) * 1.1
+    for k, (pose, title) in enumerate(zip(poses, titles)):
+        ax = fig.add_subplot(grid[0, k], projection="3d")
+        draw_robot(ax, design, pose, labels=False)
+        ax.set_xlim(-r, r)
+        ax.set_ylim(-r, r)
+        ax.set_zlim(-1.0, 1.0)
+        ax.set_box_aspect((1, 1, 0.6))
+        ax.set_xticks([-2, 0, 2])
+        ax.set_yticks([-2, 0, 2])
+        ax.set_zticks([-1, 0, 1])
+        ax.set_xlabel("$x$", labelpad=-6)
+        ax.set_ylabel("$y$", labelpad=-6)
+        ax.set_zlabel("$z$", labelpad=-6)
+        ax.tick_params(labelsize=8, pad=-2)
+        ax.view_init(elev=24, azim=-72)
+        ax.set_title(title, fontsize=10)
+        top = fig.add_subplot(grid[1, k])
+        p = validate_pose(pose)
+        R = rotation_matrix((p["q1"], p["q2"], p["q3"], p["q4"]))
+        P = np.array([p["x"], p["y"], p["z"]])
+        C = np.array([R @ _np(V) + P for V in platform_points(design)])
+        top.fill(C[:, 0], C[:, 1], facecolor=COLORS["platform_face"], edgecolor=COLORS["platform"], lw=2,
+                 label="platform (plan view)")
+        for i in (1, 2, 3):
+            F = np.array(leg_frame(design, i).evalf(), dtype=float)
+            ey = F[:, 1]
+            line = np.array([C[i - 1] - 3 * ey, C[i - 1] + 3 * ey])
+            top.plot(line[:, 0], line[:, 1], color=COLORS["actuated"], lw=1.0, ls="--",
+                     label="horizontal constraint lines" if i == 1 else None)
+            top.annotate(f"$C_{i}$", C[i - 1, :2], textcoords="offset points",
+                         xytext=[(6, 4), (-16, 6), (-16, -14)][i - 1], fontsize=10)
+        top.set_xlim(-1.6, 1.6)
+        top.set_ylim(-1.6, 1.6)
+        top.set_aspect("equal")
+        top.set_xlabel("$x$")
+        top.set_ylabel("$y$")
+        if k == 0:
+            top.legend(loc="lower left", fontsize=8, frameon=True)
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.07, top=0.96, wspace=0.3, hspace=0.12)
+    return fig
+
+
+def sigma_min_scan_figure(scan, labels):
+    """sigma_min(A) along a great circle of quaternions, with the zeros of each factor of det A marked.
+
+    ``scan`` is the dictionary of ``ppps.singularity.great_circle_scan``; ``labels`` names each factor.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> from ppps.singularity import great_circle_scan
+    >>> scan = great_circle_scan(paper_design(), 1, 61)
+    >>> fig = sigma_min_scan_figure(scan, ["a", "b", "c"])
+    >>> fig.axes[0].get_yscale()
+    'log'
+    """
+    if len(labels) != len(scan["factors"]):
+        raise ValueError("need one label per factor")
+    palette = [COLORS["surface_a"], COLORS["accent"], COLORS["surface_b"], COLORS["platform"]]
+    fig, ax = plt.subplots(figsize=(7.0, 3.8))
+    ax.semilogy(scan["s"], scan["sigma"], color="black", lw=1.4, label=r"$\sigma_{\min}(\mathbf{A})$")
+    for k, (roots, label) in enumerate(zip(scan["roots"], labels)):
+        for j, s in enumerate(roots):
+            ax.axvline(s, color=palette[k % len(palette)], ls="--", lw=1.2, label=label if j == 0 else None)
+    ax.set_xlabel("position $s$ on the great circle $q(s) = a\\cos s + b\\sin s$ (rad)")
+    ax.set_ylabel(r"smallest singular value of $\mathbf{A}$")
+    ax.set_xlim(scan["s"][0], scan["s"][-1])
+    ax.legend(loc="lower right", fontsize=8, ncol=2)
+    fig.tight_layout()
     return fig

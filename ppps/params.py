@@ -78,6 +78,11 @@ SPECIFICATIONS = {
     "n_random": (_integer(1, 10_000), "an integer from 1 to 10000 (random test points)"),
     "check_pose": (_pose, "a pose [x, y, z, q1, q2, q3, q4] of finite numbers whose quaternion "
                           "(q1 the scalar part) has unit norm"),
+    # chapter 02-direct-kinematics
+    "map_resolution": (_integer(20, 1000), "an integer from 20 to 1000 (grid points per side of the solution map)"),
+    "n_postures": (_integer(2, 24), "an integer from 2 to 24 (postures drawn in Figure 2)"),
+    "animation_frames": (_integer(2, 120), "an integer from 2 to 120 (frames of the self-motion animation)"),
+    "resolution": (_integer(8, 400), "an integer from 8 to 400 (samples per surface parameter in plots)"),
 }
 
 
