@@ -153,14 +153,18 @@ def _prepared_template(run: Run, workdir: Path) -> Path:
     return out
 
 
-#: matplotlib's ``to_jshtml`` names each animation's elements by a random ``uuid4().hex``.
+#: matplotlib's ``to_jshtml`` names each animation's elements by a random ``uuid4().hex``
 _ANIMATION_ID = re.compile(r"_anim_img([0-9a-f]{32})")
+#: ... and loads Font Awesome 4 from a CDN for its buttons' icons.
+_ANIMATION_CDN_LINK = re.compile(r'<link rel="stylesheet"\s+href="https?://[^"]*font-awesome[^"]*">\s*')
 
 
-def _stable_animation_ids(cells: list) -> None:
-    """Replace the random ids of ``to_jshtml`` animations by their order in the notebook.
+def _clean_animations(cells: list) -> None:
+    """Make ``to_jshtml`` animations reproducible and offline.
 
-    Without this two executions of the same notebook differ in every animation's HTML.
+    Their random ids are replaced by their order in the notebook (otherwise two executions of
+    one notebook differ), and the CDN stylesheet link is dropped: the book theme ships Font
+    Awesome itself, which draws the buttons' ``fa`` icons.
     """
     ids: dict = {}
     for cell in cells:
@@ -169,6 +173,8 @@ def _stable_animation_ids(cells: list) -> None:
             if html is None:
                 continue
             text = "".join(html) if isinstance(html, list) else html
+            if "_anim_img" in text:
+                text = _ANIMATION_CDN_LINK.sub("", text)
             for found in _ANIMATION_ID.findall(text):
                 ids.setdefault(found, f"{len(ids) + 1:032x}")
             for old, new in ids.items():
@@ -177,7 +183,7 @@ def _stable_animation_ids(cells: list) -> None:
 
 
 def _finish_notebook(path: Path) -> None:
-    """Hide the parameter cells from readers; drop volatile metadata (timings) and random ids."""
+    """Hide the parameter cells from readers; drop volatile metadata (timings), random ids, CDN links."""
     nb = json.loads(path.read_text(encoding="utf-8"))
     for n, cell in enumerate(nb["cells"]):
         if "id" in cell:  # nbformat gives cells of an id-less template random ids
@@ -188,7 +194,7 @@ def _finish_notebook(path: Path) -> None:
             tags.append("remove-cell")
         meta.pop("papermill", None)
         meta.pop("execution", None)
-    _stable_animation_ids(nb["cells"])
+    _clean_animations(nb["cells"])
     nb.get("metadata", {}).pop("papermill", None)
     path.write_text(json.dumps(nb, indent=1, sort_keys=True, ensure_ascii=False) + "\n", encoding="utf-8")
 

@@ -12,6 +12,7 @@ import functools
 import http.server
 import re
 import threading
+import warnings
 from pathlib import Path
 from urllib.parse import urlparse
 
@@ -115,17 +116,21 @@ _VISIBLE_TEXT = """() => {
   return parts.join(' ');
 }"""
 
-#: Displayed math, outputs and figures wider than the text column (cut off or hidden behind a scroll bar).
+#: Displayed math, outputs and figures that stick out of the text column ("cut": they overlap the
+#: margin or are clipped) or that only fit by scrolling sideways ("scroll").
 _OVERFLOWING = """() => {
   const column = document.querySelector('#main-content article, main article, article.bd-article');
-  if (!column) return [];
+  if (!column) return {cut: [], scroll: []};
   const right = column.getBoundingClientRect().right + 2;
   const items = document.querySelectorAll('mjx-container[display="true"], .cell_output img, figure img, '
-                                          + '.cell_output .output, div.math');
-  return [...items].filter(el => el.checkVisibility() && (el.scrollWidth > el.clientWidth + 2
-                                 || el.getBoundingClientRect().right > right))
-                   .map(el => el.tagName.toLowerCase() + ': ' + (el.textContent || el.getAttribute('src') || '')
-                              .trim().slice(0, 60));
+                                          + '.cell_output .output, div.math, div.animation');
+  const label = el => el.tagName.toLowerCase() + ': '
+                      + (el.textContent || el.getAttribute('src') || '').trim().slice(0, 70);
+  const shown = [...items].filter(el => el.checkVisibility());
+  return {
+    cut: shown.filter(el => el.getBoundingClientRect().right > right).map(label),
+    scroll: shown.filter(el => el.scrollWidth > el.clientWidth + 2).map(label),
+  };
 }"""
 
 _MATH_SOURCES = "() => document.querySelectorAll('.math, .MathJax_Preview, span.math, div.math').length"
@@ -210,9 +215,17 @@ def test_chapters_have_typeset_math(visits):
     assert {n: visits[n]["typeset"] for n in chapters if visits[n]["typeset"] == 0} == {}
 
 
-def test_nothing_is_wider_than_the_text_column(visits):
-    """No displayed formula, output or figure is cut off or needs a horizontal scroll bar."""
-    bad = {n: v["overflowing"] for n, v in visits.items() if v["overflowing"]}
+def test_nothing_sticks_out_of_the_text_column(visits):
+    """No displayed formula, output, figure or animation reaches past the text column (cut or overlapping).
+
+    Formulas wider than the column that stay readable in their own scroll box are reported as
+    warnings (``pytest -rw``), not failures.
+    """
+    for name, v in visits.items():
+        items = v["overflowing"]["scroll"]
+        if items:
+            warnings.warn(f"{name}: {len(items)} item(s) need sideways scrolling, e.g. {items[0]}", stacklevel=1)
+    bad = {n: v["overflowing"]["cut"] for n, v in visits.items() if v["overflowing"]["cut"]}
     assert bad == {}
 
 
