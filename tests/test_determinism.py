@@ -1,15 +1,19 @@
 """Two clean builds of the same sources give the same executed notebooks and the same figure files.
 
 In a copy of the repository, everything generated is deleted and the book is built with
-``--force`` twice.  The executed notebooks must agree once volatile metadata (timings) is
-dropped, the verdict records must agree except for their run times, and every image under
-``_build/html/_images`` must be byte-identical.
+``--force`` twice.  The executed notebooks must agree once volatile metadata is dropped, the
+verdict records must agree, and every image under ``_build/html/_images`` must be byte-identical.
+
+Measured run times are the one volatile content: some chapters print how long a computation
+took ("computed in 0.12 s") and record it as evidence (keys naming seconds or time).  Those
+numbers, and only those, are masked before comparing.
 """
 from __future__ import annotations
 
 import difflib
 import hashlib
 import json
+import re
 import shutil
 
 import pytest
@@ -21,6 +25,30 @@ VOLATILE_CELL_METADATA = ("execution", "papermill", "ExecuteTime")
 VOLATILE_NOTEBOOK_METADATA = ("papermill", "widgets")
 
 
+#: A duration printed in seconds: "0.12 s", "1.5e-03 s", "(3 s)".
+DURATION = re.compile(r"\b\d+(?:\.\d+)?(?:e[-+]?\d+)? s\b")
+#: Keys of recorded evidence that hold a measured time.
+TIMING_KEY = re.compile(r"second|time|duration", re.I)
+
+
+def _mask_durations(value):
+    if isinstance(value, str):
+        return DURATION.sub("<duration> s", value)
+    if isinstance(value, list):
+        return [_mask_durations(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _mask_durations(v) for k, v in value.items()}
+    return value
+
+
+def _drop_timings(value):
+    if isinstance(value, dict):
+        return {k: _drop_timings(v) for k, v in value.items() if not TIMING_KEY.search(str(k))}
+    if isinstance(value, list):
+        return [_drop_timings(v) for v in value]
+    return value
+
+
 def normalised_notebook(text: str) -> str:
     nb = json.loads(text)
     for key in VOLATILE_NOTEBOOK_METADATA:
@@ -28,13 +56,15 @@ def normalised_notebook(text: str) -> str:
     for cell in nb["cells"]:
         for key in VOLATILE_CELL_METADATA:
             cell.get("metadata", {}).pop(key, None)
+        for out in cell.get("outputs", []):
+            for field in ("data", "text"):
+                if field in out:
+                    out[field] = _mask_durations(out[field])
     return json.dumps(nb, indent=1, sort_keys=True, ensure_ascii=False)
 
 
 def normalised_records(text: str) -> str:
-    data = json.loads(text)
-    data.pop("seconds", None)
-    return json.dumps(data, indent=1, sort_keys=True)
+    return json.dumps(_drop_timings(json.loads(text)), indent=1, sort_keys=True)
 
 
 def _clean(root):
@@ -99,3 +129,11 @@ def test_normalisation_keeps_the_content():
     assert normalised_notebook(json.dumps(a)) == normalised_notebook(json.dumps(b))
     b["cells"][0]["outputs"][0]["text"] = "2"
     assert normalised_notebook(json.dumps(a)) != normalised_notebook(json.dumps(b))
+
+
+def test_only_durations_are_masked():
+    assert DURATION.sub("_", "computed in 1.52 s (cached); 0.002 s, 3 s.") == "computed in _ (cached); _, _."
+    for kept in ("2 solutions", "1e-10 tolerance", "rho1 s_t", "cond 3.4e+00", "q = 0.6 sin"):
+        assert DURATION.sub("_", kept) == kept
+    rec = {"evidence": {"sympy seconds (whole lex basis)": 0.12, "degree": 4, "time": 1}, "seconds": 3}
+    assert _drop_timings(rec) == {"evidence": {"degree": 4}}
