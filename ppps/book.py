@@ -134,7 +134,15 @@ def cache_key(run: Run) -> str:
         h.update(src.name.encode())
         h.update(src.read_bytes())
     h.update(_environment_digest().encode())
+    h.update(_finishing_code())
     return h.hexdigest()
+
+
+def _finishing_code() -> bytes:
+    """The driver code that shapes an executed notebook: a change to it re-executes the runs."""
+    import inspect
+
+    return "".join(inspect.getsource(f) for f in (_prepared_template, _finish_notebook, _clean_animations)).encode()
 
 
 def _is_fresh(run: Run) -> bool:
