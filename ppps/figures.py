@@ -642,7 +642,7 @@ def sigma_min_scan_figure(scan, labels):
     if len(labels) != len(scan["factors"]):
         raise ValueError("need one label per factor")
     palette = [COLORS["surface_a"], COLORS["accent"], COLORS["surface_b"], COLORS["platform"]]
-    fig, ax = plt.subplots(figsize=(7.0, 3.8))
+    fig, ax = plt.subplots(figsize=(7.0, 4.4))
     ax.semilogy(scan["s"], scan["sigma"], color="black", lw=1.4, label=r"$\sigma_{\min}(\mathbf{A})$")
     for k, (roots, label) in enumerate(zip(scan["roots"], labels)):
         for j, s in enumerate(roots):
@@ -650,6 +650,6 @@ def sigma_min_scan_figure(scan, labels):
     ax.set_xlabel("position $s$ on the great circle $q(s) = a\\cos s + b\\sin s$ (rad)")
     ax.set_ylabel(r"smallest singular value of $\mathbf{A}$")
     ax.set_xlim(scan["s"][0], scan["s"][-1])
-    ax.legend(loc="lower right", fontsize=8, ncol=2)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), fontsize=8, ncol=4, frameon=False)
     fig.tight_layout()
     return fig

@@ -15,7 +15,7 @@ from pathlib import Path
 
 from . import __version__
 from .paper import ITEMS, VERDICTS
-from .record import _escape_markdown
+from .record import _escape_markdown, _latex_of
 
 __all__ = ["collect", "write_pages", "write_results", "ledger_markdown", "RESULTS_SCHEMA",
            "KEY_PACKAGES", "NOT_CHECKED"]
@@ -126,7 +126,7 @@ def ledger_markdown(entries: list[dict]) -> str:
                 body.append("Derived: too long for this table; see the proof.")
             if not body or kind != "equation":
                 body.insert(0, e["summary"] + ".")
-            verdict = f"**{e['verdict']}**" + (f" (constant ${e['constant']}$)" if e["constant"] not in (None, "1") else "")
+            verdict = f"**{e['verdict']}**" + (f" (constant ${_latex_of(e['constant'])}$)" if e["constant"] not in (None, "1") else "")
             lines += [f"* - {e['location']}", "", f"    {verdict}", "", f"    {_link(e)}", "  - " + body[0]]
             lines += ["", *("    " + b for b in sum(([x, ""] for x in body[1:]), []))] if len(body) > 1 else []
         lines += ["```", ""]

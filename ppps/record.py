@@ -30,6 +30,16 @@ def _jsonable(value):
     return str(value)
 
 
+def _latex_of(text: str) -> str:
+    """LaTeX of a stored constant such as ``4*sqrt(3)/9`` (the text itself if it does not parse)."""
+    import sympy as sp
+
+    try:
+        return sp.latex(sp.sympify(text))
+    except (sp.SympifyError, TypeError, SyntaxError):
+        return text
+
+
 def _escape_markdown(text: str) -> str:
     """Escape Markdown emphasis outside ``$...$`` math (remarks often quote ``q2**2``)."""
     parts = text.split("$")
@@ -49,7 +59,7 @@ class _Shown:
         it = item(r["item"])
         text = f"**Verdict — {it.location}:** {r['verdict']}"
         if r.get("constant") is not None:
-            text += f" (constant ${r['constant']}$)"
+            text += f" (constant ${_latex_of(r['constant'])}$)"
         if r.get("remark"):
             text += f". {_escape_markdown(r['remark'])}"
         return text
