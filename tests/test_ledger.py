@@ -45,6 +45,7 @@ def test_an_unchecked_item_breaks_the_strict_build_reference():
 def test_results_json_validates_against_its_schema(book):
     data = json.loads((HTML / "results.json").read_text())
     schema = json.loads(ledger.RESULTS_SCHEMA.read_text())
+    jsonschema.Draft7Validator.check_schema(schema)
     jsonschema.validate(data, schema)
     assert len(data["items"]) == len(ITEMS)
     assert {r["run"] for r in data["runs"]} == {r.output for r in load_plan()}
