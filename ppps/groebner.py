@@ -56,7 +56,7 @@ __all__ = [
     "ELIMINATED", "KEPT", "ELIMINATION_ORDER", "SQRT3", "ENGINES", "TimedBasis",
     "groebner_timed", "timed", "eliminate", "available_engines", "lift_sqrt3",
     "Certificate", "membership_certificate", "lift_certificate", "IdealComparison", "compare_ideals",
-    "basis_properties", "dimension", "Component", "components", "vanishes_on",
+    "basis_properties", "dimension", "split_by_factors", "Component", "components", "vanishes_on",
     "self_motion_system", "self_motion_elimination", "self_motion_orientations",
     "self_motion_conditions_on_pose", "lift_to_quaternion", "rotation_of", "sphere",
     "gradients_parallel", "curve_tangent_in_surface", "fibre", "poses_on_fibre",
@@ -617,8 +617,11 @@ def vanishes_on(f, component_exprs, gens, order: str = "lex") -> bool:
     return sp.expand(r) == 0
 
 
-def _split(exprs, gens, order):
-    """Factorizing Groebner step: split on the first reducible element, recursively."""
+def split_by_factors(exprs, gens, order: str = "lex") -> list:
+    """Factorizing Groebner step: split on the first reducible element, recursively.
+
+    Returns the reduced bases (tuples of expressions) of the pieces; the unit ideal gives none.
+    """
     G = sp.groebner(list(exprs), *gens, order=order)
     if G.exprs == [1] or list(G.exprs) == [sp.Integer(1)]:
         return []
@@ -627,7 +630,7 @@ def _split(exprs, gens, order):
         if len(factors) > 1 or sp.factor_list(g, *gens)[1][0][1] > 1:
             out = []
             for f in factors:
-                out.extend(_split(list(G.exprs) + [f], gens, order))
+                out.extend(split_by_factors(list(G.exprs) + [f], gens, order))
             return out
     return [tuple(G.exprs)]
 
@@ -653,7 +656,7 @@ def components(basis, gens, order: str = "lex") -> list:
     [(a,), (a - 1, b)]
     """
     gens = tuple(gens)
-    pieces = list(dict.fromkeys(_split(basis, gens, order)))
+    pieces = list(dict.fromkeys(split_by_factors(basis, gens, order)))
     keep = []
     for i, p in enumerate(pieces):
         inside = any(j != i and all(vanishes_on(e, p, gens, order) for e in q) and set(q) != set(p)

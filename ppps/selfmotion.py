@@ -223,7 +223,8 @@ def solution_components(design: Design, actuated: dict) -> list:
         raise ValueError("actuated must give exactly rho1y, rho1z, rho2y, rho2z, rho3y, rho3z")
     polys = [_to_s(e.subs(subs)) for e in constraint_equations(design)] + [unit_norm(), _S3**2 - 3]
     gens = (S.x, S.y, S.z, S.q4, S.q1, S.q2, S.q3, _S3)
-    pieces = _split(polys, gens, depth=0)
+    from .groebner import dimension, split_by_factors  # lazy: ppps.groebner imports this module
+    pieces = [sp.groebner(list(p), *gens, order="lex") for p in split_by_factors(polys, gens, "lex")]
     # drop pieces contained in others (every generator of the bigger ideal reduces to 0 in the smaller one)
     kept = []
     for i, g in enumerate(pieces):
@@ -234,7 +235,7 @@ def solution_components(design: Design, actuated: dict) -> list:
     out = []
     for g in kept:
         basis = [_from_s(p) for p in g.exprs if p != _S3**2 - 3]
-        dim = _dimension(g, gens)
+        dim = dimension(g.exprs, gens)
         points = []
         if dim == 0:
             for sol in sp.solve(basis, list(S.pose), dict=True):
@@ -248,35 +249,6 @@ def solution_components(design: Design, actuated: dict) -> list:
             continue  # the same orientations as a piece already listed (q and -q)
         out.append({"basis": basis, "dimension": dim, "points": points})
     return out
-
-
-def _split(polys, gens, depth):
-    G = sp.groebner(polys, *gens, order="lex")
-    if list(G.exprs) == [1]:
-        return []
-    if depth < 8:
-        for p in G.exprs:
-            _, factors = sp.factor_list(p, *gens)
-            factors = [(f, m) for f, m in factors if f.free_symbols]
-            if len(factors) > 1 or (factors and factors[0][1] > 1):
-                out = []
-                for f, _ in factors:
-                    out.extend(_split(list(G.exprs) + [f], gens, depth + 1))
-                return out
-    return [G]
-
-
-def _dimension(G, gens):
-    """Krull dimension of a lex Groebner basis's ideal: free variables of its leading monomials (max independent set)."""
-    import itertools
-    leads = [sp.Poly(p, *gens).monoms(order="lex")[0] for p in G.exprs]
-    n = len(gens)
-    for size in range(n, -1, -1):
-        for subset in itertools.combinations(range(n), size):
-            # subset independent if no leading monomial lives only in the subset's variables
-            if all(any(m[k] > 0 for k in range(n) if k not in subset) for m in leads):
-                return size
-    return 0
 
 
 # ---------------------------------------------------------------------------
