@@ -20,7 +20,7 @@ test: $(STAMP)
 	$(VENV)/bin/python -m pytest
 
 bench: $(STAMP)
-	$(VENV)/bin/python -m ppps.bench
+	$(VENV)/bin/python -m ppps.book.bench
 
 clean:
 	rm -rf _build book/*.ipynb book/*.records.json book/_generated

@@ -42,7 +42,7 @@ latex:
 sphinx:
   extra_extensions:
     - sphinx-mathjax-offline
-    - ppps.sphinx_offline   # drops sphinx-thebe's CDN script (live code is off; the book reads offline)
+    - ppps.book.sphinx_offline   # drops sphinx-thebe's CDN script (live code is off; the book reads offline)
   recursive_update: true    # merge html_context below into Jupyter Book's settings, not replace them
   config:
     html_context:

@@ -7,7 +7,7 @@ from pathlib import Path
 import jsonschema
 import pytest
 
-from ppps import ledger
+from ppps.book import ledger
 from ppps.book import BOOK, HTML, ROOT, load_plan
 from ppps.paper import ITEMS, VERDICTS
 

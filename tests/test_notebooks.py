@@ -37,10 +37,10 @@ def test_template_follows_the_chapter_skeleton(path):
 def test_template_validates_its_parameters_through_ppps(path):
     nb = json.loads(path.read_text())
     code = "\n".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code")
-    assert "ppps.params.validate(" in code
+    assert "ppps.book.params.validate(" in code
     declared = papermill.inspect_notebook(str(path))
     for name in declared:
-        assert f"{name}={name}" in code.replace(" ", ""), f"{name} is not passed to ppps.params.validate"
+        assert f"{name}={name}" in code.replace(" ", ""), f"{name} is not passed to ppps.book.params.validate"
 
 
 def test_every_template_runs_with_its_defaults_in_the_plan():

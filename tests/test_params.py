@@ -1,6 +1,6 @@
 import pytest
 
-from ppps.params import ParameterError, validate
+from ppps.book.params import ParameterError, validate
 
 
 def test_defaults_give_the_paper_design():

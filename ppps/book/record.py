@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 import os
 
-from .paper import VERDICTS, item
+from ..paper import VERDICTS, item
 
 __all__ = ["verdict", "RECORDS", "RECORD_FILE_VARIABLE"]
 

@@ -31,7 +31,7 @@ import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 TARGETS = {"cold build (s)": 90.0, "unchanged rebuild (s)": 10.0, "solver speed-up": 100.0, "symbolic step (s)": 10.0}
 
 

@@ -13,14 +13,14 @@ Examples
 >>> validate(edge=-1)
 Traceback (most recent call last):
 ...
-ppps.params.ParameterError: parameter 'edge' = -1 is not accepted: must be positive; expected a positive number (platform edge length)
+ppps.book.params.ParameterError: parameter 'edge' = -1 is not accepted: must be positive; expected a positive number (platform edge length)
 """
 from __future__ import annotations
 
 import numbers
 
-from .design import Design
-from .kinematics import validate_pose
+from ..design import Design
+from ..kinematics import validate_pose
 
 __all__ = ["ParameterError", "RunParameters", "validate", "SPECIFICATIONS"]
 

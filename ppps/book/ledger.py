@@ -13,14 +13,14 @@ import subprocess
 import sys
 from pathlib import Path
 
-from . import __version__
-from .paper import ITEMS, VERDICTS
+from .. import __version__
+from ..paper import ITEMS, VERDICTS
 from .record import _escape_markdown, _latex_of
 
 __all__ = ["collect", "write_pages", "write_results", "ledger_markdown", "RESULTS_SCHEMA",
            "KEY_PACKAGES", "NOT_CHECKED"]
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 BOOK = ROOT / "book"
 NOT_CHECKED = "not checked"
 MAX_INLINE_TEX = 110
@@ -218,7 +218,7 @@ def reproducibility_markdown(runs) -> str:
               "```bash",
               f"cd book && PYTHONPATH=.. ../.venv/bin/papermill -k python3 ../notebooks/{first}.ipynb /tmp/{first}.ipynb -p seed 7",
               "```", "",
-              "Every run's parameters are checked by `ppps.params.validate`; a bad value stops the run with one line",
+              "Every run's parameters are checked by `ppps.book.params.validate`; a bad value stops the run with one line",
               "naming the parameter and what it accepts.", ""]
     if (BOOK / "_generated" / "benchmark.md").exists():
         lines += ["## Build times", "", (BOOK / "_generated" / "benchmark.md").read_text(encoding="utf-8"), ""]
@@ -238,7 +238,7 @@ def write_pages(runs, outcomes=None) -> list[str]:
 
 
 def results(runs) -> dict:
-    """The content of ``results.json`` (see ``ppps/results.schema.json``)."""
+    """The content of ``results.json`` (see ``ppps/book/results.schema.json``)."""
     sidecars = _load_records(runs)
     return {
         "schema_version": 1,
@@ -255,11 +255,8 @@ def results(runs) -> dict:
     }
 
 
-def write_results(html_dir: Path, runs=None) -> Path:
-    """Write ``results.json`` into the built HTML folder."""
-    if runs is None:
-        from .book import load_plan
-        runs = load_plan()
+def write_results(html_dir: Path, runs) -> Path:
+    """Write ``results.json`` (for the given runs) into the built HTML folder."""
     path = Path(html_dir) / "results.json"
     path.write_text(json.dumps(results(runs), indent=1, sort_keys=True, default=str) + "\n", encoding="utf-8")
     return path

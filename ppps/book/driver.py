@@ -36,7 +36,7 @@ from pathlib import Path
 
 import yaml
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 BOOK = ROOT / "book"
 BUILD = ROOT / "_build"
 HTML = BUILD / "html"
@@ -122,16 +122,24 @@ def _environment_digest() -> str:
     return h.hexdigest()
 
 
+#: the modules of this subpackage that the chapters import (the rest is build tooling)
+NOTEBOOK_MODULES = ("params.py", "record.py")
+
+
+def notebook_sources() -> list[Path]:
+    """The ``ppps`` sources a chapter can depend on: the mathematics, parameter checks and records."""
+    pkg = ROOT / "ppps"
+    return sorted(pkg.glob("*.py")) + [pkg / "book" / name for name in NOTEBOOK_MODULES]
+
+
 def cache_key(run: Run) -> str:
     """Hash of everything a run's result depends on: template, parameters, ppps sources, environment."""
     h = hashlib.sha256()
     h.update(run.template.read_bytes())
     h.update(json.dumps(run.parameters, sort_keys=True, default=str).encode())
     h.update(run.output.encode())
-    for src in sorted((ROOT / "ppps").glob("*.py")):
-        if src.name in ("book.py", "bench.py", "ledger.py", "sphinx_offline.py"):  # build tooling, not used by notebooks
-            continue
-        h.update(src.name.encode())
+    for src in notebook_sources():
+        h.update(str(src.relative_to(ROOT / "ppps")).encode())
         h.update(src.read_bytes())
     h.update(_environment_digest().encode())
     h.update(_finishing_code())
@@ -330,7 +338,7 @@ def _source_date_epoch() -> str:
 def html_key() -> str:
     """Hash of every input of the HTML build: book sources, executed notebooks, configuration."""
     h = hashlib.sha256()
-    files = [ROOT / "_config.yml", ROOT / "ppps" / "sphinx_offline.py"] + sorted(p for p in BOOK.rglob("*") if p.is_file() and ".ipynb_checkpoints" not in p.parts)
+    files = [ROOT / "_config.yml", ROOT / "ppps" / "book" / "sphinx_offline.py"] + sorted(p for p in BOOK.rglob("*") if p.is_file() and ".ipynb_checkpoints" not in p.parts)
     for f in files:
         h.update(str(f.relative_to(ROOT)).encode())
         h.update(f.read_bytes())
@@ -379,7 +387,7 @@ def _after_html(html: Path) -> None:
         from . import ledger
     except ImportError:
         return
-    ledger.write_results(html)
+    ledger.write_results(html, load_plan())
 
 
 def build(force: bool = False, html: bool = True, only: list[str] | None = None,
