@@ -7,7 +7,7 @@ from ppps.paper import items_for
 
 def test_book_builds_strictly(built_book):
     assert (HTML / "index.html").exists()
-    assert "-W" in (ROOT / "ppps" / "book.py").read_text()
+    assert "-W" in (ROOT / "ppps" / "book" / "driver.py").read_text()
     for r in load_plan():
         assert (HTML / f"{r.output}.html").exists(), r.output
 
@@ -20,7 +20,7 @@ def test_driver_prints_one_line_per_notebook(built_book):
 
 def test_each_paper_run_recorded_its_items(built_book):
     for r in load_plan():
-        if r.parameters.get("design_name", "paper") != "paper":
+        if not r.paper:
             continue
         data = json.loads(r.records.read_text())
         recorded = {rec["item"] for rec in data["records"]}

@@ -58,19 +58,22 @@ def failing_plan(built_book, tmp_path_factory, tools):
     """One driver run over a plan with a fresh good run and many bad ones, in a copy with a last good build."""
     root = tools.copy_repository(tmp_path_factory.mktemp("failing") / "repo", with_html=True)
     before = tools.tree_digest(root / "_build" / "html")
-    plan_file = root / "book" / "runs.yml"
+    paper = yaml.safe_load((root / "book" / "runs.yml").read_text())
+    plan_file = root / "book" / "variants.yml"
     plan = yaml.safe_load(plan_file.read_text())
-    geometry = next(r for r in plan["runs"] if r["output"] == "01-geometry")
-    plan["runs"].append({"template": geometry["template"], "output": "fresh-geometry",
+    geometry = next(r for r in paper["runs"] if r["output"] == "01-geometry")
+    role = {"variant": "failing"}
+    plan["runs"].append({"template": geometry["template"], "output": "fresh-geometry", **role,
                          "parameters": {**geometry["parameters"], "seed": 7}})
     bad = []
     for run, name, value, _ in GEOMETRY_BAD:
-        plan["runs"].append({"template": geometry["template"], "output": run,
+        plan["runs"].append({"template": geometry["template"], "output": run, **role,
                              "parameters": {**geometry["parameters"], name: value}})
         bad.append((run, name))
     others = []
     for run, template, name, value in _other_chapter_bad_runs():
-        plan["runs"].append({"template": str(template.relative_to(ROOT)), "output": run, "parameters": {name: value}})
+        plan["runs"].append({"template": str(template.relative_to(ROOT)), "output": run, **role,
+                             "parameters": {name: value}})
         others.append((run, name))
     plan_file.write_text(yaml.safe_dump(plan, sort_keys=False))
     proc = tools.run_driver(root)
@@ -127,24 +130,48 @@ def test_the_good_run_alone_succeeded(failing_plan):
 def test_unknown_parameter_name_is_rejected_before_running(repo_copy, tools):
     root = repo_copy(with_html=True)
     before = tools.tree_digest(root / "_build" / "html")
-    proc = tools.run_driver(root, "--only", "01-geometry", "--set", "edg=2")
-    assert proc.returncode != 0
+    plan = (root / "book" / "variants.yml").read_bytes()
+    proc = tools.run_driver(root, "--variant", "probe", "--only", "01-geometry", "--set", "edg=2")
+    assert proc.returncode == 2
     lines = [ln for ln in proc.stderr.splitlines() if "'edg'" in ln]
     assert len(lines) == 1 and "accepts:" in lines[0] and "edge" in lines[0], proc.stderr
     assert tools.tree_digest(root / "_build" / "html") == before
     assert not (root / "_build" / "failed").exists()
+    assert (root / "book" / "variants.yml").read_bytes() == plan
+
+
+def test_set_on_the_paper_chapters_is_refused_in_one_line(repo_copy, tools):
+    root = repo_copy(with_html=False)
+    proc = tools.run_driver(root, "--only", "01-geometry", "--set", "edge=1.5")
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "--variant" in lines[0] and "paper" in lines[0], proc.stderr
+    assert not (root / "_build" / "failed").exists()
+
+
+@pytest.mark.parametrize("name", ["U-shaped", "u_shaped", "-u", "paper", "a/b"])
+def test_a_bad_variant_name_is_refused_in_one_line(repo_copy, tools, name):
+    root = repo_copy(with_html=False)
+    proc = tools.run_driver(root, "--variant", name, "--set", "seed=7")
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "variant name" in lines[0] and "lowercase letters, digits and '-'" in lines[0]
 
 
 def test_bad_value_through_set_without_a_previous_build(repo_copy, tools):
-    """``--only ... --set`` with a bad value and no last good build: no HTML appears, and the message says so."""
+    """``--variant ... --set`` with a bad value and no last good build: no HTML appears, and the message says so."""
     root = repo_copy(with_html=False)
-    proc = tools.run_driver(root, "--only", "01-geometry", "--set", "edge=-1.5")
+    plan = (root / "book" / "variants.yml").read_bytes()
+    proc = tools.run_driver(root, "--variant", "probe", "--only", "01-geometry", "--set", "edge=-1.5")
     assert proc.returncode != 0
-    lines = _error_lines(proc, "01-geometry")
+    lines = _error_lines(proc, "01-geometry--probe")
     assert len(lines) == 1 and "parameter 'edge' = -1.5" in lines[0] and "positive" in lines[0]
     assert "there is no _build/html" in proc.stderr
     assert not (root / "_build" / "html").exists()
-    kind, banner = _failed_banner(root, "01-geometry")
+    # the variant is not registered, and leaves no executed notebook behind
+    assert (root / "book" / "variants.yml").read_bytes() == plan
+    assert not (root / "book" / "01-geometry--probe.ipynb").exists()
+    kind, banner = _failed_banner(root, "01-geometry--probe")
     assert kind == "markdown" and re.search(r"parameter 'edge' = -1\.5 is not accepted", banner)
     # the executed notebook of the last good run is kept as it was
     assert (root / "book" / "01-geometry.ipynb").read_bytes() == (ROOT / "book" / "01-geometry.ipynb").read_bytes()

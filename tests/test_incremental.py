@@ -27,10 +27,11 @@ def test_cache_key_depends_on_template_parameters_and_sources(tmp_path, monkeypa
 
 
 def test_build_tooling_does_not_invalidate_notebooks():
-    """Editing the driver, the ledger or the benchmark does not re-execute chapters."""
-    src = (book.ROOT / "ppps" / "book.py").read_text()
-    for name in ("book.py", "bench.py", "ledger.py"):
-        assert f'"{name}"' in src
+    """Editing the driver, the run plan code, the ledger or the benchmark does not re-execute chapters."""
+    sources = {p.relative_to(book.ROOT / "ppps").as_posix() for p in book.driver.notebook_sources()}
+    assert {"book/params.py", "book/record.py", "design.py"} <= sources
+    for name in ("driver.py", "plan.py", "bench.py", "ledger.py", "sphinx_offline.py", "__init__.py"):
+        assert f"book/{name}" not in sources
 
 
 def test_a_second_build_executes_nothing_and_keeps_the_html(built_book):

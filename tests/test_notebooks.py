@@ -4,8 +4,10 @@ from pathlib import Path
 
 import papermill
 import pytest
+import yaml
 
 from ppps.book import ROOT, load_plan
+from ppps.book.plan import toc_yaml
 
 TEMPLATES = sorted((ROOT / "notebooks").glob("*.ipynb"))
 SKELETON = ["## Overview", "## What this reproduces from the paper", "## Computation", "## Checks", "## Summary"]
@@ -55,6 +57,10 @@ def test_every_template_runs_with_its_defaults_in_the_plan():
 
 
 def test_every_run_is_in_the_table_of_contents():
-    toc = (ROOT / "book" / "_toc.yml").read_text()
+    """The paper's runs under "The study", the variants' runs under "Variants" (generated toc)."""
+    toc = yaml.safe_load(toc_yaml(load_plan()))
+    parts = {p["caption"]: p for p in toc["parts"]}
+    study = [c["file"] for c in parts["The study"]["chapters"]]
+    variants = [s["file"] for c in parts.get("Variants", {}).get("chapters", []) for s in c["sections"]]
     for r in load_plan():
-        assert f"file: {r.output}" in toc
+        assert r.output in (study if r.paper else variants), r.output

@@ -4,19 +4,25 @@ Usage::
 
     python -m ppps.book                 # run what changed, build _build/html
     python -m ppps.book --force         # re-execute every notebook
-    python -m ppps.book --only 01-geometry --set seed=7   # rerun one chapter with other parameters
+    python -m ppps.book --only 01-geometry   # execute one run (if it changed), build the book
+    python -m ppps.book --variant u-shaped --set leg_angles_deg=[0,90,-90]   # the chapters for another design
+    python -m ppps.book --variant edge15 --only 01-geometry --set edge=1.5  # one chapter for another design
+    python -m ppps.book --remove-variant u-shaped
     python -m ppps.book --no-html       # execute notebooks only
 
-The run plan ``book/runs.yml`` lists runs: a template notebook, an output
-name and papermill parameters.  Each run is executed from ``book/`` with the
-repository on ``PYTHONPATH``; its executed notebook lands at
+The run plan (:mod:`ppps.book.plan`) is ``book/runs.yml``, the paper's runs,
+and ``book/variants.yml``, the variants: each run is a template notebook, an
+output name and papermill parameters.  Each run is executed from ``book/``
+with the repository on ``PYTHONPATH``; its executed notebook lands at
 ``book/<output>.ipynb`` and its verdicts at ``book/<output>.records.json``.
 A run whose cache key (template, parameters, ``ppps`` sources, environment)
-is unchanged is not executed again.
+is unchanged is not executed again.  ``--variant`` executes only the
+variant's runs: the paper's chapters and the ledger are left as they are.
 
 The HTML is built in a staging folder and replaces ``_build/html`` only when
 every notebook ran and the strict build (``-W -n --keep-going``) passed; on
-any failure ``_build/html`` is left exactly as the last good build.
+any failure ``_build/html`` is left exactly as the last good build (and a
+variant that failed is not added to the plan).
 """
 from __future__ import annotations
 
@@ -31,13 +37,14 @@ import subprocess
 import sys
 import tempfile
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import yaml
 
-ROOT = Path(__file__).resolve().parents[2]
-BOOK = ROOT / "book"
+from . import plan as _plan
+from .plan import BOOK, ROOT, PlanError, Run, load_plan
+
 BUILD = ROOT / "_build"
 HTML = BUILD / "html"
 STAGING = BUILD / ".staging"
@@ -46,59 +53,8 @@ CACHE = BUILD / ".cache"
 RUN_TOKEN = "@run@"
 EXECUTION_TIMEOUT = 900
 
-__all__ = ["Run", "load_plan", "cache_key", "execute_run", "build", "main"]
-
-
-class PlanError(ValueError):
-    """The run plan is malformed; the message is one line."""
-
-
-@dataclass
-class Run:
-    """One execution of a template notebook with papermill parameters."""
-
-    template: Path
-    output: str
-    parameters: dict = field(default_factory=dict)
-
-    @property
-    def executed(self) -> Path:
-        return BOOK / f"{self.output}.ipynb"
-
-    @property
-    def records(self) -> Path:
-        return BOOK / f"{self.output}.records.json"
-
-
-def load_plan(path: Path | None = None) -> list[Run]:
-    """Read and check the run plan (``book/runs.yml``)."""
-    path = Path(path or BOOK / "runs.yml")
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
-    except FileNotFoundError:
-        raise PlanError(f"no run plan at {path}") from None
-    entries = data.get("runs")
-    if not isinstance(entries, list) or not entries:
-        raise PlanError(f"{path}: expected a non-empty list under 'runs'")
-    runs, seen = [], set()
-    for n, entry in enumerate(entries, start=1):
-        if not isinstance(entry, dict) or "template" not in entry or "output" not in entry:
-            raise PlanError(f"{path}: run {n} needs 'template' and 'output'")
-        unknown = set(entry) - {"template", "output", "parameters"}
-        if unknown:
-            raise PlanError(f"{path}: run {n} has unknown keys {sorted(unknown)}")
-        template = (ROOT / entry["template"]).resolve()
-        if not template.is_file():
-            raise PlanError(f"{path}: run {n}: template {entry['template']} does not exist")
-        output = str(entry["output"])
-        if output in seen or "/" in output:
-            raise PlanError(f"{path}: run {n}: output name {output!r} is repeated or not a plain name")
-        seen.add(output)
-        params = entry.get("parameters") or {}
-        if not isinstance(params, dict):
-            raise PlanError(f"{path}: run {n}: 'parameters' must be a mapping")
-        runs.append(Run(template, output, params))
-    return runs
+__all__ = ["Run", "PlanError", "load_plan", "cache_key", "execute_run", "build", "add_variant",
+           "remove_variant", "main"]
 
 
 def check_parameter_names(run: Run) -> None:
@@ -150,7 +106,7 @@ def _finishing_code() -> bytes:
     """The driver code that shapes an executed notebook: a change to it re-executes the runs."""
     import inspect
 
-    return "".join(inspect.getsource(f) for f in (_prepared_template, _finish_notebook, _clean_animations)).encode()
+    return "".join(inspect.getsource(f) for f in (_prepared_template, _finish_notebook, _clean_animations, _retitle, _variant_labels)).encode()
 
 
 def _is_fresh(run: Run) -> bool:
@@ -158,12 +114,50 @@ def _is_fresh(run: Run) -> bool:
     return run.executed.exists() and key_file.exists() and key_file.read_text() == cache_key(run)
 
 
+#: a label defined in a template: a MyST target ``(label)=`` or a directive's ``:name: label``
+_LABEL_DEFINITION = re.compile(r"^\(([^)\s]+)\)=|^:name:\s*(\S+)", re.M)
+
+
+def _variant_labels(cells: list, variant: str) -> None:
+    """Give a variant's page its own labels: ``label`` becomes ``label--<variant>``.
+
+    The labels a template defines without ``@run@`` would otherwise be defined twice in the book
+    (once by the paper's page); they are renamed where they are defined and where they are referred
+    to (``(label)=``, ``:name: label``, ``{ref}`label```, ``{ref}`text <label>```).
+    """
+    labels = set()
+    for cell in cells:
+        if cell.get("cell_type") == "markdown":
+            labels |= {a or b for a, b in _LABEL_DEFINITION.findall(cell["source"])}
+    labels = sorted((lab for lab in labels if run_token_free(lab)), key=len, reverse=True)
+    if not labels:
+        return
+    names = "|".join(map(re.escape, labels))
+    target = re.compile(rf"(?<=[(`<])({names})(?=[)`>])")
+    named = re.compile(rf"^(:name:\s*)({names})\s*$", re.M)
+    for cell in cells:
+        src = target.sub(lambda m: f"{m.group(1)}--{variant}", cell["source"])
+        cell["source"] = named.sub(lambda m: f"{m.group(1)}{m.group(2)}--{variant}", src)
+
+
+def run_token_free(label: str) -> bool:
+    """Whether a template label lacks ``@run@`` (so it is the same on every page of that template)."""
+    return RUN_TOKEN not in label
+
+
 def _prepared_template(run: Run, workdir: Path) -> Path:
-    """The template with ``@run@`` replaced by the output name (labels stay unique per page)."""
+    """The template with ``@run@`` replaced by the output name (labels stay unique per page).
+
+    A variant's page also gets its own copy of the template's other labels (:func:`_variant_labels`).
+    """
     nb = json.loads(run.template.read_text(encoding="utf-8"))
     for cell in nb["cells"]:
         src = "".join(cell["source"]) if isinstance(cell["source"], list) else cell["source"]
-        cell["source"] = src.replace(RUN_TOKEN, run.output)
+        cell["source"] = src
+    if run.variant:
+        _variant_labels(nb["cells"], run.variant)
+    for cell in nb["cells"]:
+        cell["source"] = cell["source"].replace(RUN_TOKEN, run.output)
     out = workdir / f"{run.output}.template.ipynb"
     out.write_text(json.dumps(nb), encoding="utf-8")
     return out
@@ -198,9 +192,28 @@ def _clean_animations(cells: list) -> None:
             out["data"]["text/html"] = text.splitlines(keepends=True) if isinstance(html, list) else text
 
 
-def _finish_notebook(path: Path) -> None:
-    """Hide the parameter cells from readers; drop volatile metadata (timings), random ids, CDN links."""
+def _retitle(cells: list, variant: str) -> None:
+    """Name the variant in the page title (the first level-1 heading), so its page has its own title."""
+    for cell in cells:
+        if cell.get("cell_type") != "markdown":
+            continue
+        src = "".join(cell["source"]) if isinstance(cell["source"], list) else cell["source"]
+        lines = src.split("\n")
+        for i, line in enumerate(lines):
+            if line.startswith("# "):
+                lines[i] = f"{line.rstrip()} (variant {variant})"
+                cell["source"] = "\n".join(lines)
+                return
+
+
+def _finish_notebook(path: Path, variant: str | None = None) -> None:
+    """Hide the parameter cells from readers; drop volatile metadata (timings), random ids, CDN links.
+
+    A variant's page gets the variant's name in its title.
+    """
     nb = json.loads(path.read_text(encoding="utf-8"))
+    if variant:
+        _retitle(nb["cells"], variant)
     for n, cell in enumerate(nb["cells"]):
         if "id" in cell:  # nbformat gives cells of an id-less template random ids
             cell["id"] = f"cell-{n}"
@@ -263,12 +276,13 @@ def execute_run(run: Run) -> Outcome:
                            f"{where}: {exc.ename}: {first} (failed notebook kept at {kept.relative_to(ROOT)})")
         except Exception as exc:  # kernel death, timeout, bad notebook
             return Outcome(run, False, time.perf_counter() - start, f"{type(exc).__name__}: {exc}")
-        _finish_notebook(out_nb)
+        _finish_notebook(out_nb, run.variant)
         seconds = time.perf_counter() - start
         shutil.copyfile(out_nb, run.executed)
         rec = json.loads(records.read_text()) if records.exists() else []
         run.records.write_text(json.dumps({
             "run": run.output, "template": str(run.template.relative_to(ROOT)),
+            "role": "paper" if run.paper else "variant", "variant": run.variant,
             "parameters": run.parameters, "seconds": round(seconds, 2), "records": rec,
         }, indent=1, sort_keys=True) + "\n", encoding="utf-8")
         CACHE.mkdir(parents=True, exist_ok=True)
@@ -310,13 +324,13 @@ def execute_all(runs: list[Run], force: bool = False, jobs: int = 2) -> list[Out
     return sorted(outcomes, key=lambda o: order[o.run.output])
 
 
-def _generate_pages(runs: list[Run], outcomes: list[Outcome]) -> None:
-    """Write the pages generated from the records (ledger, reproducibility), if the generator exists."""
-    try:
-        from . import ledger
-    except ImportError:
-        return
-    ledger.write_pages(runs, outcomes)
+def _generate_pages(runs: list[Run]) -> None:
+    """Write the generated sources: the table of contents, the variants' opening pages, the ledger
+    and the reproducibility appendix."""
+    from . import ledger
+
+    _plan.write_structure(runs)
+    ledger.write_pages(runs)
 
 
 def _source_date_epoch() -> str:
@@ -346,7 +360,7 @@ def html_key() -> str:
     return h.hexdigest()
 
 
-def build_html(force: bool = False) -> tuple[bool, str]:
+def build_html(runs: list[Run], force: bool = False) -> tuple[bool, str]:
     """Strict Sphinx build into the staging folder; on success replace ``_build/html``.
 
     Skipped when the HTML of the same inputs (see :func:`html_key`) is already in ``_build/html``.
@@ -356,13 +370,15 @@ def build_html(force: bool = False) -> tuple[bool, str]:
     if not force and key_file.exists() and key_file.read_text() == key and (HTML / "index.html").exists():
         return True, "unchanged"
     STAGING.mkdir(parents=True, exist_ok=True)
+    staged = STAGING / "_build" / "html"
+    if staged.exists():  # pages of runs no longer in the plan must not linger
+        shutil.rmtree(staged)
     cmd = [str(Path(sys.executable).parent / "jupyter-book"), "build", str(BOOK), "--path-output", str(STAGING),
            "-W", "-n", "--keep-going", "--all"]
     env = dict(os.environ, PYTHONPATH=str(ROOT), SOURCE_DATE_EPOCH=_source_date_epoch())
     proc = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True)
     log = proc.stdout + proc.stderr
     (BUILD / "sphinx.log").write_text(log, encoding="utf-8")
-    staged = STAGING / "_build" / "html"
     if proc.returncode != 0 or not (staged / "index.html").exists():
         problems = [ln for ln in log.splitlines() if "WARNING" in ln or "ERROR" in ln or "Error" in ln]
         return False, "\n".join(problems[:40]) or log[-3000:]
@@ -370,7 +386,7 @@ def build_html(force: bool = False) -> tuple[bool, str]:
     if tmp.exists():
         shutil.rmtree(tmp)
     shutil.copytree(staged, tmp)
-    _after_html(tmp)
+    _after_html(tmp, runs)
     (tmp / ".ppps-html-key").write_text(key)
     old = BUILD / ".html-old"
     if HTML.exists():
@@ -381,57 +397,35 @@ def build_html(force: bool = False) -> tuple[bool, str]:
     return True, ""
 
 
-def _after_html(html: Path) -> None:
-    """Files written next to the HTML after a good build (``results.json``), if the writer exists."""
-    try:
-        from . import ledger
-    except ImportError:
-        return
-    ledger.write_results(html, load_plan())
+def _after_html(html: Path, runs: list[Run]) -> None:
+    """Files written next to the HTML after a good build (``results.json``)."""
+    from . import ledger
+
+    ledger.write_results(html, runs)
 
 
-def build(force: bool = False, html: bool = True, only: list[str] | None = None,
-          overrides: dict | None = None, jobs: int = 2) -> int:
-    """Run the plan and build the book; return the process exit code."""
-    t0 = time.perf_counter()
-    try:
-        runs = load_plan()
-        if overrides:
-            if not only:
-                raise PlanError("--set needs --only: say which run the parameters are for")
-            for r in runs:
-                if r.output in only:
-                    r.parameters = {**r.parameters, **overrides}
-        for r in runs:
-            check_parameter_names(r)
-    except PlanError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    selected = [r for r in runs if not only or r.output in only]
-    if only and len(selected) != len(only):
-        known = ", ".join(r.output for r in runs)
-        print(f"error: unknown run name in --only; known runs: {known}", file=sys.stderr)
-        return 2
-    print(f"Executing {len(selected)} notebook(s):", flush=True)
-    outcomes = execute_all(selected, force=force, jobs=jobs)
-    failed = [o for o in outcomes if not o.ok]
-    if failed:
-        for o in failed:
-            print(f"error: notebook {o.run.output} failed: {o.message}", file=sys.stderr)
-        state = ("_build/html is left exactly as the last good build" if (HTML / "index.html").exists()
-                 else "there is no _build/html")
-        print(f"error: the book was NOT rebuilt ({len(failed)} notebook(s) failed); {state}.", file=sys.stderr)
-        return 1
-    if not html:
-        return 0
+def _no_html_state() -> str:
+    return ("_build/html is left exactly as the last good build" if (HTML / "index.html").exists()
+            else "there is no _build/html")
+
+
+def _report_failures(failed: list[Outcome]) -> None:
+    for o in failed:
+        print(f"error: notebook {o.run.output} failed: {o.message}", file=sys.stderr)
+    print(f"error: the book was NOT rebuilt ({len(failed)} notebook(s) failed); {_no_html_state()}.",
+          file=sys.stderr)
+
+
+def _publish(runs: list[Run], force: bool, t0: float) -> int:
+    """Generate the pages of the plan ``runs`` and build the HTML strictly; return the exit code."""
     missing = [r.output for r in runs if not r.executed.exists()]
     if missing:
         print(f"error: executed notebooks missing for {', '.join(missing)}: run without --only first",
               file=sys.stderr)
         return 1
-    _generate_pages(runs, outcomes)
+    _generate_pages(runs)
     t1 = time.perf_counter()
-    ok, problems = build_html(force=force)
+    ok, problems = build_html(runs, force=force)
     if ok and problems == "unchanged":
         print(f"HTML unchanged (same inputs as the last build); total {time.perf_counter() - t0:.1f}s: "
               f"{HTML.relative_to(ROOT)}/index.html", flush=True)
@@ -439,12 +433,150 @@ def build(force: bool = False, html: bool = True, only: list[str] | None = None,
     if not ok:
         print("error: the strict book build failed (warnings are errors):", file=sys.stderr)
         print(problems, file=sys.stderr)
-        state = ("_build/html is left exactly as the last good build" if (HTML / "index.html").exists()
-                 else "there is no _build/html")
-        print(f"error: {state}; full log in _build/sphinx.log", file=sys.stderr)
+        print(f"error: {_no_html_state()}; full log in _build/sphinx.log", file=sys.stderr)
         return 1
     print(f"HTML built in {time.perf_counter() - t1:.1f}s; total {time.perf_counter() - t0:.1f}s: "
           f"{HTML.relative_to(ROOT)}/index.html", flush=True)
+    return 0
+
+
+def build(force: bool = False, html: bool = True, only: list[str] | None = None, jobs: int = 2) -> int:
+    """Run the plan (or the runs named by ``only``) and build the book; return the process exit code."""
+    t0 = time.perf_counter()
+    try:
+        runs = load_plan()
+        for r in runs:
+            check_parameter_names(r)
+    except PlanError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    selected = [r for r in runs if not only or r.output in only]
+    if only and len(selected) != len(set(only)):
+        known = ", ".join(r.output for r in runs)
+        print(f"error: unknown run name in --only; known runs: {known}", file=sys.stderr)
+        return 2
+    print(f"Executing {len(selected)} notebook(s):", flush=True)
+    outcomes = execute_all(selected, force=force, jobs=jobs)
+    failed = [o for o in outcomes if not o.ok]
+    if failed:
+        _report_failures(failed)
+        return 1
+    return _publish(runs, force, t0) if html else 0
+
+
+class _Snapshot:
+    """The files a variant command may change, saved so that a failure puts them back.
+
+    Holds the variants file, the executed notebook, records and cache key of each named output.
+    """
+
+    def __init__(self, outputs):
+        self._dir = Path(tempfile.mkdtemp(prefix="ppps-variant-"))
+        self._files = [_plan.VARIANTS]
+        for out in sorted(set(outputs)):
+            self._files += [BOOK / f"{out}.ipynb", BOOK / f"{out}.records.json", CACHE / f"{out}.key"]
+        self._saved = {}
+        for n, f in enumerate(self._files):
+            if f.exists():
+                self._saved[f] = self._dir / str(n)
+                shutil.copy2(f, self._saved[f])
+
+    def restore(self, runs: list[Run]) -> None:
+        """Put every saved file back, delete the ones that did not exist, regenerate the book's sources."""
+        for f in self._files:
+            if f in self._saved:
+                shutil.copy2(self._saved[f], f)
+            elif f.exists():
+                f.unlink()
+        _generate_pages(runs)
+        self.discard()
+
+    def discard(self) -> None:
+        shutil.rmtree(self._dir, ignore_errors=True)
+
+
+def _delete_outputs(runs: list[Run]) -> None:
+    for r in runs:
+        for f in (r.executed, r.records, CACHE / f"{r.output}.key"):
+            if f.exists():
+                f.unlink()
+
+
+def add_variant(name: str, overrides: dict, only: list[str] | None = None, force: bool = False,
+                html: bool = True, jobs: int = 2) -> int:
+    """Execute the chapters for variant ``name`` and add it to the plan and the book.
+
+    The variant's runs are the chapter templates (or those named by ``only``, template stems) with
+    their paper run's parameters, ``overrides`` and ``design_name: name``; they replace any earlier
+    runs of that variant.  Only these runs are executed.  The variant is registered in
+    ``book/variants.yml`` only when they all ran and (with ``html``) the book built; otherwise every
+    file is put back as it was and ``_build/html`` is the last good build.
+    """
+    t0 = time.perf_counter()
+    try:
+        runs = load_plan()
+        new = _plan.variant_runs(name, overrides, only, runs)
+        for r in new:
+            check_parameter_names(r)
+        clash = [r.output for r in runs if r.variant != name and r.output in {n.output for n in new}]
+        if clash:
+            raise PlanError(f"output name {clash[0]!r} is already used by another run of the plan")
+    except PlanError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    old = [r for r in runs if r.variant == name]
+    position = next((i for i, r in enumerate(runs) if r.variant == name), len(runs))
+    others = [r for r in runs if r.variant != name]
+    updated = others[:position] + new + others[position:]
+    snapshot = _Snapshot([r.output for r in old + new])
+    print(f"Executing {len(new)} notebook(s) of variant {name}:", flush=True)
+    failed = [o for o in execute_all(new, force=force, jobs=jobs) if not o.ok]
+    if failed:
+        snapshot.restore(runs)
+        _report_failures(failed)
+        print(f"error: variant {name} was not {'changed' if old else 'added'}: the run plan is as before.",
+              file=sys.stderr)
+        return 1
+    _delete_outputs([r for r in old if r.output not in {n.output for n in new}])
+    _plan.write_variants(updated)
+    code = _publish(updated, force, t0) if html else 0
+    if code:
+        snapshot.restore(runs)
+        print(f"error: variant {name} was not {'changed' if old else 'added'}: the run plan is as before.",
+              file=sys.stderr)
+        return code
+    snapshot.discard()
+    print(f"Variant {name}: {', '.join(r.output for r in new)} (in {_plan.VARIANTS.relative_to(ROOT)})", flush=True)
+    return 0
+
+
+def remove_variant(name: str, html: bool = True) -> int:
+    """Remove variant ``name``: its runs from the plan, its executed notebooks and its pages."""
+    t0 = time.perf_counter()
+    try:
+        runs = load_plan()
+        _plan.check_variant_name(name)
+    except PlanError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    mine = [r for r in runs if r.variant == name]
+    if not mine:
+        known = ", ".join(_plan.variants_of(runs)) or "none"
+        print(f"error: the plan has no variant {name!r}; variants: {known}", file=sys.stderr)
+        return 2
+    remaining = [r for r in runs if r.variant != name]
+    snapshot = _Snapshot([r.output for r in mine])
+    _delete_outputs(mine)
+    _plan.write_variants(remaining)
+    code = _publish(remaining, False, t0) if html else 0
+    if code:
+        snapshot.restore(runs)
+        print(f"error: variant {name} was not removed: the run plan is as before.", file=sys.stderr)
+        return code
+    snapshot.discard()
+    if not html:
+        _plan.write_structure(remaining)
+    print(f"Variant {name} removed.", flush=True)
     return 0
 
 
@@ -459,9 +591,13 @@ def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m ppps.book", description=__doc__.split("\n\n")[0])
     p.add_argument("--force", action="store_true", help="re-execute every notebook, ignoring the cache")
     p.add_argument("--no-html", action="store_true", help="execute notebooks only")
-    p.add_argument("--only", action="append", metavar="RUN", help="execute only this run (repeatable)")
+    p.add_argument("--only", action="append", metavar="NAME",
+                   help="execute only this run (repeatable); with --variant, a chapter template's stem")
+    p.add_argument("--variant", metavar="NAME",
+                   help="execute the chapters for another design, under this name, and add them to the book")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                   help="override a parameter of the --only run(s), e.g. --set edge=1.5")
+                   help="a parameter of the variant, e.g. --set leg_angles_deg=[0,90,-90] (needs --variant)")
+    p.add_argument("--remove-variant", metavar="NAME", help="remove a variant's runs and pages from the book")
     p.add_argument("--jobs", type=int, default=2, help="notebooks executed at once (default 2)")
     a = p.parse_args(argv)
     overrides = {}
@@ -470,8 +606,15 @@ def main(argv=None) -> int:
             p.error(f"--set expects NAME=VALUE, got {item!r}")
         k, v = item.split("=", 1)
         overrides[k.strip()] = _parse_value(v)
-    return build(force=a.force, html=not a.no_html, only=a.only, overrides=overrides or None, jobs=a.jobs)
-
-
-if __name__ == "__main__":
-    sys.exit(main())
+    if a.remove_variant is not None:
+        if a.variant is not None or a.set or a.only:
+            print("error: --remove-variant takes no --variant, --set or --only", file=sys.stderr)
+            return 2
+        return remove_variant(a.remove_variant, html=not a.no_html)
+    if a.variant is not None:
+        return add_variant(a.variant, overrides, only=a.only, force=a.force, html=not a.no_html, jobs=a.jobs)
+    if overrides:
+        print("error: --set needs --variant NAME: the paper's chapters keep the paper's parameters; "
+              "e.g. --variant my-design --set " + a.set[0], file=sys.stderr)
+        return 2
+    return build(force=a.force, html=not a.no_html, only=a.only, jobs=a.jobs)

@@ -2,7 +2,11 @@
 the reproducibility appendix and ``results.json``.
 
 The build driver calls :func:`write_pages` after every notebook has run and
-before the HTML is built, and :func:`write_results` once the HTML is built.
+before the HTML is built, and :func:`write_results` once the HTML is built;
+both take the runs of the plan (objects with ``output``, ``template``,
+``parameters``, ``records``, ``paper`` and ``variant``, see
+:class:`ppps.book.plan.Run`).  Verdicts come from the paper's runs only: the
+records of variant runs are ignored.
 """
 from __future__ import annotations
 
@@ -38,8 +42,14 @@ def _load_records(runs) -> dict:
     return out
 
 
+def paper_runs(runs) -> list:
+    """The runs of the plan that are the paper's chapters (the only source of verdicts)."""
+    return [r for r in runs if r.paper]
+
+
 def collect(runs) -> list[dict]:
-    """One entry per registry item: the item, and the first record of it in plan order (or none)."""
+    """One entry per registry item: the item, and its first record in the paper's runs (or none)."""
+    runs = paper_runs(runs)
     sidecars = _load_records(runs)
     entries = []
     for it in ITEMS:
@@ -169,6 +179,7 @@ def _run_table(runs, sidecars) -> list[dict]:
     for run in runs:
         sc = sidecars.get(run.output, {})
         rows.append({"run": run.output, "template": str(run.template.relative_to(ROOT)),
+                     "role": "paper" if run.paper else "variant", "variant": run.variant,
                      "parameters": run.parameters, "seconds": sc.get("seconds")})
     return rows
 
@@ -201,19 +212,25 @@ def reproducibility_markdown(runs) -> str:
         lines += [f"* - `{k}`", f"  - {v or 'not installed'}"]
     lines += ["```", "", "## Runs", "",
               "Each chapter is a papermill template executed with the parameters below; the time is the",
-              "execution time of the notebook when it was last executed.", "",
-              "```{list-table}", ":header-rows: 1", "", "* - run", "  - template", "  - parameters", "  - seconds"]
+              "execution time of the notebook when it was last executed. The paper's runs give the verdicts",
+              "of the ledger; a variant runs the templates for another design.", "",
+              "```{list-table}", ":header-rows: 1", "", "* - run", "  - role", "  - template", "  - parameters",
+              "  - seconds"]
     for row in _run_table(runs, sidecars):
         params = ", ".join(f"`{k}={json.dumps(v)}`" for k, v in row["parameters"].items()) or "defaults"
-        lines += [f"* - {{doc}}`{row['run']}`", f"  - `{row['template']}`", f"  - {params}",
+        role = "paper" if row["role"] == "paper" else f"variant {row['variant']}"
+        lines += [f"* - {{doc}}`{row['run']}`", f"  - {role}", f"  - `{row['template']}`", f"  - {params}",
                   f"  - {row['seconds'] if row['seconds'] is not None else '—'}"]
-    first = runs[0].output if runs else "01-geometry"
+    first = runs[0].template.stem if runs else "01-geometry"
     lines += ["```", "", "## Rerunning", "",
               "From a clone of the repository at the commit above, on Debian with Python 3.11:", "",
               "```bash", "make book      # creates .venv from environment.txt, executes every run, builds _build/html",
               "make test      # every test, the strict build included", "```", "",
-              "To rerun one chapter with other parameters and rebuild the book:", "",
-              "```bash", f".venv/bin/python -m ppps.book --only {first} --set seed=7", "```", "",
+              "To execute the chapters for another design and add them to the book as a variant (the paper's",
+              "chapters and the ledger are left as they are):", "",
+              "```bash", ".venv/bin/python -m ppps.book --variant u-shaped --set leg_angles_deg=[0,90,-90]",
+              f".venv/bin/python -m ppps.book --variant seed7 --only {first} --set seed=7",
+              ".venv/bin/python -m ppps.book --remove-variant seed7", "```", "",
               "or execute a template directly with papermill, from the `book/` folder:", "",
               "```bash",
               f"cd book && PYTHONPATH=.. ../.venv/bin/papermill -k python3 ../notebooks/{first}.ipynb /tmp/{first}.ipynb -p seed 7",

@@ -1,3 +1,6 @@
+# The table of contents, written by hand.  `python -m ppps.book` writes book/_toc.yml from it,
+# replacing the part "Variants" below by one chapter per variant of the run plan (its opening page
+# book/variants/NAME.md, then its pages), or dropping the part when the plan has no variant.
 format: jb-book
 root: intro
 parts:
@@ -7,9 +10,9 @@ parts:
       - file: 01-geometry
       - file: 02-direct-kinematics
       - file: 03-parallel-singularities
-        sections:
-          - file: 03-parallel-singularities-legs90
       - file: 04-self-motion-orientations
+  - caption: Variants
+    chapters: []
   - caption: Results
     chapters:
       - file: verification
