@@ -2,14 +2,17 @@
 
 Usage::
 
-    python -m ppps.bench            # everything (cold build in a scratch copy: a few minutes)
-    python -m ppps.bench --quick    # symbolic steps and the solver only
+    python -m ppps.book.bench            # everything (cold build in a scratch copy: a few minutes)
+    python -m ppps.book.bench --quick    # symbolic steps and the solver only
 
 Measured in one run on the current machine:
 
 - the cold build (a scratch copy of the repository with no caches: every
   notebook executed, then the HTML), a rebuild with nothing changed, and a
   rebuild after editing one chapter (which must re-execute that chapter only);
+- a variant run: the four chapters executed for a design other than the paper's
+  (:data:`VARIANT`), then the book rebuilt (reported as failed, with its first error line, when
+  a chapter fails for that design);
 - each notebook's execution time;
 - each symbolic step of the study with SymPy and with the independent engine
   (python-flint), as a ratio;
@@ -32,6 +35,8 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
+#: the design of the variant-run measure: leg angles that are not multiples of 15 degrees, edge 1.5
+VARIANT = {"name": "bench-variant", "leg_angles_deg": [0, 100, -130], "edge": 1.5}
 TARGETS = {"cold build (s)": 90.0, "unchanged rebuild (s)": 10.0, "solver speed-up": 100.0, "symbolic step (s)": 10.0}
 
 
@@ -43,6 +48,15 @@ def _copy_repository(dest: Path) -> Path:
     return dest
 
 
+class BuildFailed(RuntimeError):
+    """A driver run of the benchmark failed; ``line`` is its first error line."""
+
+    def __init__(self, copy, stdout, stderr):
+        super().__init__(f"build failed in {copy}:\n{stdout}\n{stderr}")
+        errors = [ln for ln in stderr.splitlines() if ln.startswith("error:")]
+        self.line = (errors[0][len("error: "):] if errors else (stderr.strip().splitlines() or ["no output"])[-1])
+
+
 def _drive(copy: Path, *args) -> tuple[float, str]:
     env = dict(os.environ, PYTHONPATH=str(copy))
     t = time.perf_counter()
@@ -50,7 +64,7 @@ def _drive(copy: Path, *args) -> tuple[float, str]:
                           capture_output=True, text=True)
     elapsed = time.perf_counter() - t
     if proc.returncode != 0:
-        raise RuntimeError(f"build failed in {copy}:\n{proc.stdout}\n{proc.stderr}")
+        raise BuildFailed(copy, proc.stdout, proc.stderr)
     return elapsed, proc.stdout
 
 
@@ -80,10 +94,22 @@ def measure_builds() -> dict:
         edited.write_text(json.dumps(nb, indent=1))
         one, out3 = _drive(copy)
         re_one = _executed(out3)
+        variant = measure_variant(copy)
     return {"cold build (s)": cold, "unchanged rebuild (s)": unchanged,
             "rebuild after editing one chapter (s)": one, "edited template": edited.name,
             "re-executed when unchanged": sorted(re_unchanged), "re-executed after the edit": sorted(re_one),
-            "notebooks (s)": notebooks}
+            "notebooks (s)": notebooks, "variant run": variant}
+
+
+def measure_variant(copy: Path) -> dict:
+    """The four chapters executed for :data:`VARIANT` in the built copy, then the book rebuilt."""
+    args = ["--variant", VARIANT["name"], "--set", "leg_angles_deg=" + json.dumps(VARIANT["leg_angles_deg"]),
+            "--set", f"edge={VARIANT['edge']}"]
+    try:
+        seconds, out = _drive(copy, *args)
+    except BuildFailed as exc:
+        return {"design": VARIANT, "failed": exc.line}
+    return {"design": VARIANT, "seconds": seconds, "notebooks (s)": _executed(out)}
 
 
 def _timed(fn, *args, repeat=1):
@@ -139,6 +165,11 @@ def _fmt(v):
     return str(v)
 
 
+def _escape_cell(text: str) -> str:
+    """A table cell's text: no pipe, no newline."""
+    return text.replace("|", "\\|").replace("\n", " ")
+
+
 def markdown(results: dict) -> str:
     lines = ["| measure | value | target |", "|---|---|---|"]
     b = results.get("builds", {})
@@ -152,6 +183,13 @@ def markdown(results: dict) -> str:
                      f"{', '.join(b['re-executed after the edit']) or 'none'} | that chapter only |")
         for nb, sec in b["notebooks (s)"].items():
             lines.append(f"| notebook `{nb}` (s) | {_fmt(sec)} | |")
+        v = b.get("variant run")
+        if v:
+            d = v["design"]
+            what = (f"variant run: the four chapters for leg angles {d['leg_angles_deg']}, edge {d['edge']}, "
+                    "and the rebuild (s)")
+            value = f"failed: {v['failed']}" if "failed" in v else _fmt(v["seconds"])
+            lines.append(f"| {what} | {_escape_cell(value)} | |")
     for row in results.get("symbolic", []):
         lines.append(f"| {row['step']}: SymPy (s) / flint (s) / ratio | {_fmt(row['sympy (s)'])} / "
                      f"{_fmt(row['flint (s)'])} / {_fmt(row['ratio sympy/flint'])} | SymPy ≤ 10 |")
@@ -163,7 +201,7 @@ def markdown(results: dict) -> str:
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m ppps.bench", description="Benchmark of the study (prints figures).")
+    p = argparse.ArgumentParser(prog="python -m ppps.book.bench", description="Benchmark of the study (prints figures).")
     p.add_argument("--quick", action="store_true", help="skip the three builds")
     a = p.parse_args(argv)
     import platform
@@ -184,7 +222,7 @@ def main(argv=None) -> int:
     gen = ROOT / "book" / "_generated"
     gen.mkdir(exist_ok=True)
     (gen / "benchmark.md").write_text(
-        f"Measured by `python -m ppps.bench` on a machine with {os.cpu_count()} cores:\n\n" + table)
+        f"Measured by `python -m ppps.book.bench` on a machine with {os.cpu_count()} cores:\n\n" + table)
     return 0
 
 

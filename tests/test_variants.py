@@ -1,0 +1,131 @@
+"""The README's variant commands, run as a reader would after ``make book``, in a copy of the repository.
+
+The commands are read from the README (each fenced ``bash`` block line starting with
+``.venv/bin/python -m ppps.book``), so the README and this test cannot drift apart.  Each must exit 0,
+list the variant's pages under "Variants" in the built HTML, leave the paper's chapters unexecuted and
+``verification.md`` byte for byte as it was.
+"""
+from __future__ import annotations
+
+import re
+import shlex
+
+import pytest
+import yaml
+
+from ppps.book import ROOT, load_plan
+
+PREFIX = ".venv/bin/python -m ppps.book"
+
+
+def readme_commands() -> list[list[str]]:
+    """The arguments of every ``python -m ppps.book`` command in the README's fenced blocks."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    commands = []
+    for block in re.findall(r"^```bash\n(.*?)^```", text, re.S | re.M):
+        for line in block.splitlines():
+            line = line.split("#", 1)[0].strip()
+            if line.startswith(PREFIX + " ") or line == PREFIX:
+                commands.append(shlex.split(line)[3:])
+    return commands
+
+
+COMMANDS = [c for c in readme_commands() if "--variant" in c]
+
+
+def _option(args, name):
+    return args[args.index(name) + 1]
+
+
+def test_the_readme_has_variant_commands():
+    assert len(COMMANDS) >= 2, readme_commands()
+    assert any("--only" not in c for c in COMMANDS), "no README command runs all four chapters"
+
+
+def _paper_state(root):
+    """What a variant command must not change: the paper's executed notebooks, records, cache keys."""
+    state = {}
+    for r in load_plan():
+        if r.paper:
+            for f in (root / "book" / f"{r.output}.ipynb", root / "book" / f"{r.output}.records.json",
+                      root / "_build" / ".cache" / f"{r.output}.key"):
+                state[f.name] = (f.stat().st_mtime_ns, f.read_bytes())
+    return state
+
+
+@pytest.mark.parametrize("args", COMMANDS, ids=lambda a: _option(a, "--variant"))
+def test_a_readme_variant_command_adds_its_pages_and_leaves_the_paper_alone(repo_copy, tools, args):
+    root = repo_copy(with_html=True)
+    name = _option(args, "--variant")
+    ledger = (root / "book" / "verification.md").read_bytes()
+    paper = _paper_state(root)
+    proc = tools.run_driver(root, *args, timeout=1800)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    # only the variant's runs were executed
+    executed = [ln.split()[0] for ln in proc.stdout.splitlines() if ln.startswith("  ")]
+    assert executed and all(out.endswith("--" + name) for out in executed), proc.stdout
+    assert _paper_state(root) == paper, "a paper chapter was re-executed"
+    assert (root / "book" / "verification.md").read_bytes() == ledger
+    assert (root / "_build" / "html" / "verification.html").exists()
+    # the variant is in the plan, with the command's parameters
+    plan = yaml.safe_load((root / "book" / "variants.yml").read_text())
+    mine = [r for r in plan["runs"] if r["variant"] == name]
+    stems = [args[i + 1] for i, a in enumerate(args) if a == "--only"] or \
+        sorted(p.stem for p in (root / "notebooks").glob("0[1-4]-*.ipynb"))
+    assert sorted(r["output"] for r in mine) == sorted(f"{s}--{name}" for s in stems)
+    for i, a in enumerate(args):
+        if a == "--set":
+            key, value = args[i + 1].split("=", 1)
+            assert all(r["parameters"][key] == yaml.safe_load(value) for r in mine)
+    assert all(r["parameters"]["design_name"] == name for r in mine)
+    # its pages are built and listed under "Variants", each with its own title
+    html = root / "_build" / "html"
+    intro = (html / "intro.html").read_text(encoding="utf-8")
+    assert 'caption-text">Variants' in intro
+    variants_part = intro[intro.index('caption-text">Variants'):]
+    variants_part = variants_part[:variants_part.index("caption-text", 20)]
+    assert f'href="variants/{name}.html"' in variants_part
+    for s in stems:
+        page = html / f"{s}--{name}.html"
+        assert page.exists(), page
+        assert f'href="{s}--{name}.html"' in variants_part
+        title = re.search(r"<title>(.*?)</title>", page.read_text(encoding="utf-8")).group(1)
+        assert f"(variant {name})" in title, title
+    # and it can be removed again, pages included, the paper still untouched
+    proc = tools.run_driver(root, "--remove-variant", name)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert not list(html.glob(f"*--{name}.html")) and not (html / "variants" / f"{name}.html").exists()
+    assert not list((root / "book").glob(f"*--{name}.*"))
+    assert (root / "book" / "verification.md").read_bytes() == ledger
+    assert _paper_state(root) == paper
+
+
+def test_a_bad_value_leaves_no_half_registered_variant(repo_copy, tools):
+    root = repo_copy(with_html=True)
+    before = tools.tree_digest(root / "_build" / "html")
+    plan = (root / "book" / "variants.yml").read_bytes()
+    proc = tools.run_driver(root, "--variant", "coincident", "--only", "01-geometry",
+                            "--set", "leg_angles_deg=[0,0,90]")
+    assert proc.returncode == 1
+    lines = [ln for ln in proc.stderr.splitlines() if "notebook 01-geometry--coincident failed" in ln]
+    assert len(lines) == 1 and "parameter 'leg_angles_deg'" in lines[0], proc.stderr
+    assert (root / "book" / "variants.yml").read_bytes() == plan
+    assert not list((root / "book").glob("*--coincident*"))
+    assert tools.tree_digest(root / "_build" / "html") == before
+
+
+def test_a_variant_of_the_paper_geometry_builds_and_is_replaced_by_its_name(repo_copy, tools):
+    """The machinery on a design the chapters handle today: the paper's geometry with another seed."""
+    root = repo_copy(with_html=True)
+    ledger = (root / "book" / "verification.md").read_bytes()
+    proc = tools.run_driver(root, "--variant", "seed7", "--only", "01-geometry", "--set", "seed=7")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert (root / "_build" / "html" / "01-geometry--seed7.html").exists()
+    # the same name again replaces the variant: other parameters, other pages
+    proc = tools.run_driver(root, "--variant", "seed7", "--only", "03-parallel-singularities", "--set", "seed=8")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    runs = [r for r in load_plan(root / "book" / "runs.yml") if r.variant == "seed7"]
+    assert [(r.output, r.parameters["seed"]) for r in runs] == [("03-parallel-singularities--seed7", 8)]
+    assert not (root / "_build" / "html" / "01-geometry--seed7.html").exists()
+    assert (root / "_build" / "html" / "03-parallel-singularities--seed7.html").exists()
+    assert (root / "book" / "verification.md").read_bytes() == ledger
