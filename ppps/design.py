@@ -63,6 +63,8 @@ class Design:
     Examples
     --------
     >>> d = Design()
+    >>> d.name, Design(leg_angles_deg=(0, 90, -90)).name
+    ('paper', 'legs 0, 90, -90 deg, edge 1')
     >>> d.edge, d.leg_angles
     (1, (0, 2*pi/3, -2*pi/3))
     >>> Design(edge=0)
@@ -74,7 +76,7 @@ class Design:
     leg_angles_deg: tuple = (0, 120, -120)
     edge: object = 1
     base_radius: object = 2
-    name: str = field(default="paper", compare=False)
+    name: str = field(default=None, compare=False)
 
     def __post_init__(self):
         angles = self.leg_angles_deg
@@ -91,11 +93,19 @@ class Design:
         radius = _exact(self.base_radius, "base_radius")
         if not radius > 0:
             raise ValueError(f"base_radius must be positive, got {self.base_radius!r}")
+        if self.name is None:
+            object.__setattr__(self, "name", _default_name(exact_angles, edge))
         if not isinstance(self.name, str):
             raise ValueError(f"name must be a string, got {self.name!r} ({type(self.name).__name__})")
         object.__setattr__(self, "leg_angles_deg", exact_angles)
         object.__setattr__(self, "edge", edge)
         object.__setattr__(self, "base_radius", radius)
+
+    @property
+    def field(self):
+        """The number field of the design (:func:`ppps.numberfield.design_field`)."""
+        from .numberfield import design_field
+        return design_field(self)
 
     @property
     def leg_angles(self) -> tuple:
@@ -110,6 +120,13 @@ class Design:
             "edge": str(self.edge),
             "base_radius": str(self.base_radius),
         }
+
+
+def _default_name(angles, edge) -> str:
+    """A true name: ``"paper"`` for the paper's design, else the layout and edge spelled out."""
+    if tuple(angles) == (0, 120, -120) and edge == 1:
+        return "paper"
+    return "legs " + ", ".join(f"{a}" for a in angles) + f" deg, edge {edge}"
 
 
 def paper_design() -> Design:

@@ -26,7 +26,7 @@ import numpy as np
 import sympy as sp
 
 from . import symbols as S
-from .algebra import SQRT3, sqrt3_as_symbol
+from .numberfield import time_budget
 from .design import Design
 from .geometry import leg_frame, platform_points, quaternion_from_matrix, rotation_matrix
 from .kinematics import validate_real_mapping, inverse_kinematics
@@ -39,7 +39,6 @@ __all__ = [
 ]
 
 ACTUATED_NAMES = tuple(str(s) for s in S.actuated)
-#: Symbol standing for sqrt(3) while eliminating, so that arithmetic stays in ZZ[...].
 
 
 def _check_design(design):
@@ -147,42 +146,25 @@ def _split_linear(poly, gens):
 
 @functools.lru_cache(maxsize=None)
 def _dkm_poly(design):
-    eqs = [sqrt3_as_symbol(e) for e in _distance_equations(design)]
-    gens = (S.rho2x, S.rho3x, S.rho1x) + S.actuated + (SQRT3,)
-    for e in eqs:
-        bad = [c for c in sp.Poly(e, *gens).coeffs() if not c.is_Rational]
-        if bad:
-            raise NotImplementedError(
-                "dkm_polynomial handles designs whose leg-frame entries lie in Q(sqrt(3)) "
-                f"(angles multiples of 30 degrees); got coefficient {bad[0]}")
-    e12, e13, e23 = (sp.Poly(e, *gens) for e in eqs)
+    K = design.field
+    g = K.generator
+    gens = (S.rho2x, S.rho3x, S.rho1x) + S.actuated + (g,)
+    e12, e13, e23 = (sp.Poly(e, *gens, domain=sp.QQ) for e in K.lift(_distance_equations(design)))
+    modulus = sp.Poly(K.minimal_polynomial, *gens, domain=sp.QQ)
 
-    def reduce_sqrt3(poly):
-        order = (SQRT3,) + gens[:-1]
-        return poly.reorder(*order).rem(sp.Poly(SQRT3**2 - 3, *order)).reorder(*gens)
-    # eliminate rho2x from e12 and e23 (both monic quadratics in rho2x)
-    r1 = monic_quadratic_resultant(e12, e23, S.rho2x)
-    r1 = reduce_sqrt3(r1)
-    # eliminate rho3x with e13 (monic quadratic in rho3x)
-    r2 = monic_quadratic_resultant(e13, r1, S.rho3x)
-    r2 = reduce_sqrt3(r2)
-    # split by powers of rho1x and of s; rebuild each coefficient as A + sqrt(3) B
-    k1, ks = gens.index(S.rho1x), gens.index(SQRT3)
-    act = [gens.index(a) for a in S.actuated]
+    def reduce_field(poly):
+        order = (g,) + gens[:-1]
+        return poly.reorder(*order).rem(modulus.reorder(*order)).reorder(*gens)
+    with time_budget(design, "DKM elimination (two resultants)"):
+        # eliminate rho2x from e12 and e23 (both monic quadratics in rho2x), then rho3x with e13
+        r1 = reduce_field(monic_quadratic_resultant(e12, e23, S.rho2x))
+        r2 = reduce_field(monic_quadratic_resultant(e13, r1, S.rho3x))
+    k1 = gens.index(S.rho1x)
     parts = {}
     for monom, c in r2.terms():
-        key = (monom[k1], monom[ks])
-        assert key[1] <= 1, "sqrt(3) was not reduced"
-        parts.setdefault(key, {})[tuple(monom[i] for i in act)] = c
-    degree = max(k for k, _ in parts)
-    coeffs = []
-    for k in range(degree, -1, -1):
-        terms = []
-        for j in (0, 1):
-            if (k, j) in parts:
-                poly = sp.Poly.from_dict(parts[(k, j)], *S.actuated, domain=sp.QQ).as_expr()
-                terms.append(poly if j == 0 else sp.sqrt(3) * poly)
-        coeffs.append(sp.Add(*terms))
+        parts.setdefault(monom[k1], []).append(c * sp.Mul(*(v**m for v, m in zip(gens, monom) if v != S.rho1x)))
+    degree = max(parts)
+    coeffs = [K.from_generator(sp.Add(*parts.get(k, []))) for k in range(degree, -1, -1)]
     return sp.Poly.from_list(coeffs, S.rho1x, domain=sp.EX)
 
 
@@ -192,7 +174,8 @@ def dkm_polynomial(design: Design) -> sp.Poly:
     rho_2x is eliminated from the (1,2) and (2,3) distance equations, then
     rho_3x with the (1,3) one, by resultants of monic quadratics
     (:func:`monic_quadratic_resultant`).  The coefficients are polynomials in
-    the six actuated joints (with sqrt(3) for the paper's design).  Every
+    the six actuated joints, with coefficients in the design's number field
+    (:mod:`ppps.numberfield`: radicals, or the design constant gamma_N).  Every
     assembly mode's rho_1x is a root, since the polynomial lies in the ideal
     of the distance equations.
 
@@ -217,6 +200,8 @@ def dkm_polynomial(design: Design) -> sp.Poly:
 # ---------------------------------------------------------------------------
 #: Below this value (relative to the design's size) a, b and d count as zero.
 SELF_MOTION_TOLERANCE = 1e-10
+#: |R33| below this counts as a vertical platform (see tilt_equation_coefficients).
+VERTICAL_SNAP = 1e-6
 #: Largest accepted inverse-kinematics residual of a returned pose.
 ROUND_TRIP_TOLERANCE = 1e-9
 
@@ -246,7 +231,7 @@ def validate_actuated(actuated) -> dict:
 @functools.lru_cache(maxsize=None)
 def _numeric_design(design):
     """Float data of a design: V_i (3 x 3), leg angles, normals n_i, lambda, pseudo-inverses."""
-    V = np.array([[float(c) for c in v] for v in platform_points(design)])
+    V = np.array([[float(design.field.numeric(c)) for c in v] for v in platform_points(design)])
     theta = np.array([float(t) for t in design.leg_angles])
     n = np.stack([-np.sin(theta), np.cos(theta)], axis=1)           # leg y axes in the plane
     def cross(u, v):
@@ -320,7 +305,10 @@ def tilt_equation_coefficients(design: Design, actuated: dict):
     r31, r32, z = sol[..., 0], sol[..., 1], sol[..., 2]
     horiz2 = r31**2 + r32**2
     tilt_ok = horiz2 <= 1 + 1e-12
+    # a platform within VERTICAL_SNAP of vertical is taken as vertical: the square root would
+    # otherwise turn rounding errors of 1e-16 in the heights into errors of 1e-8 in the tilt
     r33 = np.sqrt(np.clip(1 - horiz2, 0, None))
+    r33 = np.where(r33 < VERTICAL_SNAP, 0.0, r33)
     r3 = np.stack([np.stack([r31, r32, r33], -1), np.stack([r31, r32, -r33], -1)], axis=-2)
     r3 = r3 / np.linalg.norm(r3, axis=-1, keepdims=True)
     R0 = np.stack([_tilt_rotations(r3[..., 0, :], +1), _tilt_rotations(r3[..., 1, :], -1)], axis=-3)
@@ -554,7 +542,7 @@ def actuated_jacobian(design: Design, pose: dict, step: float = 1e-6) -> np.ndar
 
 @functools.lru_cache(maxsize=None)
 def _coefficient_functions(design):
-    return sp.lambdify(S.actuated, dkm_polynomial(design).all_coeffs(), "numpy")
+    return sp.lambdify(S.actuated, [design.field.numeric(c) for c in dkm_polynomial(design).all_coeffs()], "numpy")
 
 
 def dkm_polynomial_coefficients(design: Design, actuated: dict) -> np.ndarray:

@@ -20,8 +20,21 @@ ROTATION_TOLERANCE = 1e-6
 
 __all__ = [
     "rotation_matrix", "leg_frame", "base_points", "platform_points",
-    "vertices", "vertices_in_leg_frames", "quaternion_from_matrix",
+    "vertices", "vertices_in_leg_frames", "quaternion_from_matrix", "leg_direction", "numeric_value",
 ]
+
+
+def numeric_value(design: Design, expr):
+    """A design expression (exact, possibly in the field generator gamma_N) as a float.
+
+    Examples
+    --------
+    >>> from ppps import Design
+    >>> round(numeric_value(Design(leg_angles_deg=(0, 100, -130)), leg_direction(
+    ...     Design(leg_angles_deg=(0, 100, -130)), 2)[0]), 12)
+    -0.173648177667
+    """
+    return float(design.field.numeric(expr))
 
 
 def rotation_matrix(q):
@@ -115,8 +128,26 @@ def leg_frame(design: Design, leg: int) -> sp.Matrix:
     """
     require_design(design)
     leg = _leg_number(leg)
-    t = design.leg_angles[leg - 1]
-    return sp.Matrix([[sp.cos(t), -sp.sin(t), 0], [sp.sin(t), sp.cos(t), 0], [0, 0, 1]])
+    c, s = leg_direction(design, leg)
+    return sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+def leg_direction(design: Design, leg: int) -> tuple:
+    """(cos theta_i, sin theta_i) of leg ``leg``'s frame angle, exact in the design's number field.
+
+    Radicals when every angle is a multiple of 15 degrees, otherwise polynomials in
+    the design constant gamma_N (:mod:`ppps.numberfield`).
+
+    Examples
+    --------
+    >>> from ppps import Design
+    >>> leg_direction(Design(leg_angles_deg=(0, 135, -135)), 2)
+    (-sqrt(2)/2, sqrt(2)/2)
+    """
+    require_design(design)
+    angle = design.leg_angles_deg[_leg_number(leg) - 1]
+    K = design.field
+    return K.cos(angle), K.sin(angle)
 
 
 def base_points(design: Design) -> list:
@@ -145,7 +176,7 @@ def platform_points(design: Design) -> list:
     Matrix([[-sqrt(3)/2, 1/2, 0]])
     """
     e = require_design(design).edge
-    h = sp.sqrt(3) / 2
+    h = design.field.sqrt3 / 2
     return [sp.Matrix([0, 0, 0]), sp.Matrix([-h * e, e / 2, 0]), sp.Matrix([-h * e, -e / 2, 0])]
 
 
@@ -199,7 +230,7 @@ def vertices_in_leg_frames(design: Design) -> list:
     """
     require_design(design)
     return [
-        (leg_frame(design, i).T * C).applyfunc(sp.expand)
+        (leg_frame(design, i).T * C).applyfunc(design.field.reduce)
         for i, C in zip((1, 2, 3), vertices(design))
     ]
 

@@ -69,7 +69,7 @@ def passive_joint_expressions(design: Design) -> dict:
 @functools.lru_cache(maxsize=None)
 def _joint_function(design: Design):
     legs = vertices_in_leg_frames(design)
-    exprs = [legs[i][k] for i in range(3) for k in range(3)]
+    exprs = [design.field.numeric(legs[i][k]) for i in range(3) for k in range(3)]
     return sp.lambdify(S.pose, exprs, "numpy")
 
 
@@ -175,7 +175,7 @@ def home_pose(design: Design) -> dict:
     sqrt(3)/3
     """
     require_design(design)
-    return {"x": design.edge / sp.sqrt(3), "y": sp.Integer(0), "z": sp.Integer(0),
+    return {"x": sp.expand(sp.radsimp(design.edge * design.field.sqrt3 / 3)), "y": sp.Integer(0), "z": sp.Integer(0),
             "q1": sp.Integer(1), "q2": sp.Integer(0), "q3": sp.Integer(0), "q4": sp.Integer(0)}
 
 
@@ -217,7 +217,7 @@ def random_poses(rng, n: int, position_scale: float = 1.0) -> list:
 
 @functools.lru_cache(maxsize=None)
 def _residual_function(design: Design):
-    return sp.lambdify(S.pose + S.joints, list(_constraint_equations(design)), "numpy")
+    return sp.lambdify(S.pose + S.joints, [design.field.numeric(e) for e in _constraint_equations(design)], "numpy")
 
 
 def constraint_residuals(design: Design, pose, joints) -> np.ndarray:

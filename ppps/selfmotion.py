@@ -17,14 +17,17 @@ set of real solutions.
 from __future__ import annotations
 
 import functools
+from dataclasses import dataclass
 
 import sympy as sp
 
 from . import symbols as S
-from .design import Design
+from .design import Design, require_design
 from .dkm import dkm_polynomial
+from .numberfield import time_budget
 
-__all__ = ["self_motion_conditions", "SelfMotionLocus", "self_motion_locus", "real_zero_set_of_form",
+__all__ = ["self_motion_conditions", "SelfMotionComponent", "planar_invariants", "PlanarInvariants",
+           "component_point", "SelfMotionLocus", "self_motion_locus", "real_zero_set_of_form",
            "solution_components", "cardanic_family", "family_residuals", "cardanic_geometry", "locus_values",
            "cardanic_numeric", "cardanic_drawing", "axes_concurrency_condition", "dropped_condition_polynomials"]
 
@@ -145,30 +148,353 @@ def self_motion_locus(design: Design) -> SelfMotionLocus:
     return _locus(design)
 
 
-def self_motion_conditions(design: Design) -> list:
-    """Conditions on the actuated joints for infinitely many DKM solutions (paper, §2.2, Siropa's InfiniteEquations).
+@dataclass(frozen=True)
+class PlanarInvariants:
+    """The design numbers that decide the self-motions (see :func:`planar_invariants`).
 
-    Computed, not transcribed: the leading coefficient of the DKM polynomial
-    in rho_1x (:func:`ppps.dkm.dkm_polynomial`) is a power of a semidefinite
-    form in the heights, whose real zeros are linear equations
-    (:func:`real_zero_set_of_form`); on them the remaining coefficients share
-    a factor, and their cofactors have no common zero (Groebner basis [1]).
-    Over the reals the polynomial vanishes identically exactly when every
-    returned expression is zero.
+    Attributes
+    ----------
+    lam : tuple
+        lambda_i = n_j x n_k (cyclic), with sum lambda_i n_i = 0 for the legs' actuated y axes n_i.
+    concurrency : sympy.Expr
+        sum lambda_i rho_iy, scaled so that its first non-zero coefficient is one: zero exactly
+        when the three passive axes meet in one point of the plan view.
+    K_upright, K_flipped : tuple
+        (real part, imaginary part) of K_1 = sum lambda_i nu_i conj(V_i) and
+        K_2 = sum lambda_i nu_i V_i, with nu_i = i e^{i theta_i} and V_i the platform points as
+        complex numbers (generator form of :mod:`ppps.numberfield`).
+    """
 
-    Returns
-    -------
-    list of sympy.Expr
-        Expressions in the actuated symbols, each to be set to zero.
-        ``[1]`` means the DKM is never positive-dimensional.
+    lam: tuple
+    concurrency: sp.Expr
+    K_upright: tuple
+    K_flipped: tuple
+
+
+def _complex_parts(expr, K):
+    expr = sp.expand(expr)
+    return K.reduce(expr.coeff(sp.I, 0)), K.reduce(expr.coeff(sp.I, 1))
+
+
+@functools.lru_cache(maxsize=None)
+def _planar_invariants(design: Design) -> PlanarInvariants:
+    from .geometry import leg_direction, platform_points
+    K = design.field
+    cs = [tuple(K.to_generator(v) for v in leg_direction(design, i)) for i in (1, 2, 3)]
+    n = [(-s_, c_) for c_, s_ in cs]
+    lam = [K.reduce(n[j][0] * n[k][1] - n[j][1] * n[k][0]) for j, k in ((1, 2), (2, 0), (0, 1))]
+    V = [K.to_generator(v[0]) + sp.I * K.to_generator(v[1]) for v in platform_points(design)]
+    nu = [n_[0] + sp.I * n_[1] for n_ in n]
+    K1 = _complex_parts(sum(l * m * sp.conjugate(v) for l, m, v in zip(lam, nu, V)), K)
+    K2 = _complex_parts(sum(l * m * v for l, m, v in zip(lam, nu, V)), K)
+    d = sum(l * S.rho[i + 1]["y"] for i, l in enumerate(lam))
+    lead = next(l for l in lam if l != 0)
+    d = K.from_generator(K.reduce(sp.expand(d * _inverse(lead, K))))
+    return PlanarInvariants(tuple(K.from_generator(l) for l in lam), d,
+                            tuple(K.from_generator(c) for c in K1), tuple(K.from_generator(c) for c in K2))
+
+
+def _inverse(a, K):
+    """1/a in the field (generator form), by the extended Euclidean algorithm."""
+    a = K.reduce(a)
+    if not a.has(K.generator):
+        return 1 / a
+    g = K.generator
+    s_, t_, h = sp.gcdex(sp.Poly(a, g, domain=sp.QQ), sp.Poly(K.minimal_polynomial, g, domain=sp.QQ))
+    return K.reduce((s_ * (1 / h.LC())).as_expr())
+
+
+def planar_invariants(design: Design) -> PlanarInvariants:
+    r"""The two complex numbers of a layout that decide where its self-motions are.
+
+    For fixed heights rho_iz the direct kinematics reduces, on each tilt branch, to
+    a cos(phi) + b sin(phi) = d (:func:`ppps.dkm.tilt_equation_coefficients`), and the fibre
+    is positive-dimensional exactly when a = b = d = 0.  Writing the planar part of the
+    rotation (its upper 2 x 2 block) as v -> mu v + eta conj(v) for complex v, with
+    mu = (q1 + i q4)^2 and eta = (q2 + i q3)^2 on unit quaternions, gives
+
+        a + i b = K_1 conj(mu) + K_2 conj(eta),
+
+    with K_1 = sum lambda_i nu_i conj(V_i) and K_2 = sum lambda_i nu_i V_i (nu_i = i e^{i theta_i},
+    V_i the platform points as complex numbers), and d = sum lambda_i rho_iy.  These numbers are
+    computed exactly in the design's number field.
 
     Examples
     --------
     >>> from ppps import paper_design
-    >>> self_motion_conditions(paper_design())
-    [rho1y + rho2y + rho3y, rho1z - rho2z, rho2z - rho3z]
+    >>> inv = planar_invariants(paper_design())
+    >>> inv.concurrency, inv.K_upright, inv.K_flipped
+    (rho1y + rho2y + rho3y, (0, 3/2), (0, 0))
     """
-    return list(self_motion_locus(design).conditions)
+    require_design(design)
+    return _planar_invariants(design)
+
+
+@dataclass(frozen=True)
+class SelfMotionComponent:
+    """One component of the actuated values whose DKM fibre is positive-dimensional.
+
+    Attributes
+    ----------
+    generators : tuple of sympy.Expr
+        Exact polynomials in the actuated joints (each equal to zero) cutting out the component.
+    real : bool
+        Whether the component has real points (real actuated values carrying a real self-motion).
+    branch : str
+        ``"flipped"`` (platform upside down, R33 = -1), ``"upright"`` (R33 = 1), ``"tilted"``
+        (0 < |R33| < 1), ``"vertical"`` (R33 = 0) or ``"any tilt"``.
+    tilt : tuple
+        (R31, R32, R33): the third row of R along the self-motion (fixed on the component).
+    dimension : int
+        Dimension of the component in the six-dimensional space of actuated values.
+    constants : tuple of (Symbol, expression)
+        Named square roots used in ``generators`` when the field has no radical form
+        (e.g. delta = sqrt(Delta), tau_plus = sqrt(w) with Delta, w in the design's field);
+        empty otherwise.
+    """
+
+    generators: tuple
+    real: bool
+    branch: str
+    tilt: tuple
+    dimension: int
+    constants: tuple = ()
+
+    def exact_generators(self) -> list:
+        """The generators with the named constants (``constants``) replaced by their radicals."""
+        return [_substitute(g, dict(self.constants)) for g in self.generators]
+
+    def __repr__(self):
+        return (f"SelfMotionComponent({list(self.generators)}, real={self.real}, branch={self.branch!r})")
+
+
+def _tidy(e, K):
+    """The reader's form of an exact constant: radicals denested in a radical field."""
+    e = K.from_generator(e) if not any(
+        isinstance(a, sp.Pow) and not a.exp.is_integer for a in sp.preorder_traversal(e)) else e
+    if K.radicals:
+        e = e.xreplace({K.generator: sp.expand(K.value)})
+        e = sp.sqrtdenest(sp.radsimp(sp.expand(e)))
+    return e
+
+
+def _tilt_points(design: Design) -> list:
+    """The tilts (R31, R32) on which the DKM fibre can be positive-dimensional (K_1, K_2 both non-zero).
+
+    Solves a + i b = 0 on the unit quaternions in the variables u = R31 + i R32,
+    v = R31 - i R32, p = |q2 + i q3|^2: K_1 u^2 = 4 K_2 p^2, conj(K_1) v^2 = 4 conj(K_2) p^2,
+    u v = 4 p (1 - p) and |K_1|^2 (1 - p)^2 = |K_2|^2 p^2, by a lex Groebner basis over the
+    design's field (i and gamma_N as extra variables), then p and i are eliminated.
+    """
+    K = design.field
+    g = K.generator
+    inv = _planar_invariants(design)
+    k1 = [K.to_generator(c) for c in inv.K_upright]
+    k2 = [K.to_generator(c) for c in inv.K_flipped]
+    p, X, Y, iu = sp.symbols("p X Y iu")
+    K1, K2 = k1[0] + iu * k1[1], k2[0] + iu * k2[1]
+    K1c, K2c = k1[0] - iu * k1[1], k2[0] - iu * k2[1]
+    u, v = X + iu * Y, X - iu * Y
+    N1, N2 = k1[0]**2 + k1[1]**2, k2[0]**2 + k2[1]**2
+    system = [K1 * u**2 - 4 * K2 * p**2, K1c * v**2 - 4 * K2c * p**2, u * v - 4 * p * (1 - p),
+              N1 * (1 - p)**2 - N2 * p**2, iu**2 + 1]
+    system = [sp.expand(e) for e in system] + ([K.minimal_polynomial] if K.degree > 1 else [])
+    gens = (p, iu, X, Y) + ((g,) if K.degree > 1 else ())
+    G = sp.groebner(system, *gens, order="lex")
+    kept = [e for e in G.exprs if not e.has(p) and not e.has(iu) and e.has(X, Y)]
+    shaped = _shape_solution(kept, X, Y, K)
+    if shaped is not None:
+        return shaped
+    return [(sp.expand(sol[X]), sp.expand(sol[Y]), {}) for sol in sp.solve(kept, [X, Y], dict=True)]
+
+
+def _shape_solution(kept, X, Y, K):
+    """Solve {X = Y A(Y^2), Q(Y^2) = 0} (Q quadratic over K) with one nested square root.
+
+    Returns the four points (X0, Y0) with W = Y0^2 = w0 + w1 sqrt(Delta), X0 = Y0 (x0 + x1 sqrt(Delta)),
+    all coefficients reduced in K; ``None`` when the basis is not of this shape.
+    """
+    lin = [e for e in kept if sp.degree(e, X) == 1]
+    quart = [e for e in kept if not e.has(X)]
+    if len(kept) != 2 or len(lin) != 1 or len(quart) != 1:
+        return None
+    W, delta = sp.symbols("W delta")
+    Qp = sp.Poly(quart[0], Y)
+    if Qp.degree() != 4 or any(m[0] % 2 for m in Qp.monoms()):
+        return None
+    a, b, c = (Qp.coeff_monomial(Y**k) for k in (4, 2, 0))
+    Delta = K.reduce(b**2 - 4 * a * c)
+    inv2a = _inverse(2 * a, K)
+    lx = sp.Poly(lin[0], X)
+    A = sp.expand(-lx.coeff_monomial(1) * _inverse(lx.coeff_monomial(X), K))     # X = A (odd in Y)
+    points = []
+    for sd in (1, -1):
+        w = K.reduce(sp.expand((-b + sd * delta) * inv2a))
+        # A / Y is a polynomial in Y^2 = w: reduce modulo delta^2 = Delta and the minimal polynomial
+        a_over_y = sp.expand(sp.cancel(A / Y)).subs(Y**2, W)
+        a_over_y = sp.expand(sp.Poly(a_over_y, W).as_expr().subs(W, w))
+        a_over_y = _reduce_delta(a_over_y, delta, Delta, K)
+        w = _reduce_delta(w, delta, Delta, K)
+        tau = sp.Symbol("tau_plus" if sd == 1 else "tau_minus")
+        definitions = {delta: sp.sqrt(K.from_generator(Delta)), tau: sp.sqrt(K.from_generator(w))}
+        for sy in (1, -1):
+            Y0 = sy * tau
+            X0 = sp.expand(Y0 * a_over_y)
+            points.append((X0, Y0, definitions))
+    return points
+
+
+def _substitute(expr, definitions):
+    """``expr`` with named constants replaced by their definitions (innermost last)."""
+    expr = sp.sympify(expr)
+    for _ in range(3):
+        expr = expr.xreplace(definitions)
+    return expr
+
+
+def _reduce_named(expr, definitions, K):
+    """Reduce a polynomial in named square roots (tau^2 = w(delta), delta^2 = Delta) and gamma_N."""
+    expr = sp.expand(expr)
+    names = list(definitions)
+    squares = {n: sp.expand(definitions[n] ** 2) for n in names}
+    for _ in range(4):
+        changed = False
+        for n in names:
+            p = sp.Poly(expr, n)
+            if p.degree() >= 2:
+                sq = squares[n]
+                sq = sp.expand(sq.xreplace({sp.sqrt(squares[m]): m for m in names if m != n}))
+                expr = sp.expand(sum(c * sq ** (k // 2) * n ** (k % 2) for (k,), c in p.terms()))
+                changed = True
+        if not changed:
+            break
+    expr = K.to_generator(expr) if not K.radicals else expr
+    others = sorted(expr.free_symbols - {K.generator}, key=str)
+    if others:
+        p = sp.Poly(expr, *others)
+        expr = sum(K.from_generator(c) * sp.Mul(*(v**k for v, k in zip(others, m))) for m, c in p.terms())
+    else:
+        expr = K.from_generator(expr)
+    return sp.expand(expr)
+
+
+def _reduce_delta(expr, delta, Delta, K):
+    """``expr`` reduced modulo delta^2 - Delta and the field's minimal polynomial."""
+    expr = sp.expand(expr)
+    p = sp.Poly(expr, delta)
+    out = sp.Integer(0)
+    for (k,), coeff in p.terms():
+        out += K.reduce(coeff * Delta**(k // 2)) * delta**(k % 2)
+    return sp.expand(sp.collect(sp.expand(out), delta))
+
+
+@functools.lru_cache(maxsize=None)
+def _components(design: Design) -> tuple:
+    from .geometry import platform_points
+    K = design.field
+    inv = _planar_invariants(design)
+    N1 = K.reduce(sum(K.to_generator(c)**2 for c in inv.K_upright))
+    N2 = K.reduce(sum(K.to_generator(c)**2 for c in inv.K_flipped))
+    V = [tuple(K.to_generator(c) for c in v[:2]) for v in platform_points(design)]
+    d = inv.concurrency
+
+    def heights(X0, Y0, definitions=None):
+        """rho_1z - rho_2z and rho_2z - rho_3z for the tilt (R31, R32) = (X0, Y0)."""
+        h12 = sp.expand(X0 * (V[0][0] - V[1][0]) + Y0 * (V[0][1] - V[1][1]))
+        h23 = sp.expand(X0 * (V[1][0] - V[2][0]) + Y0 * (V[1][1] - V[2][1]))
+        if definitions:
+            h12, h23 = (_reduce_named(h, definitions, K) for h in (h12, h23))
+        else:
+            h12, h23 = _tidy(h12, K), _tidy(h23, K)
+        return (sp.expand(S.rho1z - S.rho2z - h12), sp.expand(S.rho2z - S.rho3z - h23))
+
+    if N1 == 0 and N2 == 0:
+        return (SelfMotionComponent((d,), True, "any tilt", (None, None, None), 5),)
+    if N1 == 0 or N2 == 0:
+        branch, r33 = ("flipped", -1) if N2 == 0 else ("upright", 1)
+        return (SelfMotionComponent((d,) + heights(0, 0), True, branch, (0, 0, r33), 3),)
+    out = []
+    for X0, Y0, definitions in _tilt_points(design):
+        named = {k: v for k, v in definitions.items()}
+        xv, yv = (complex(K.numeric(_substitute(c, named)).evalf(30)) for c in (X0, Y0))
+        real = abs(xv.imag) < 1e-12 and abs(yv.imag) < 1e-12
+        r33 = 1 - xv * xv - yv * yv
+        if real:
+            r33v = r33.real
+            branch = "vertical" if abs(r33v) < 1e-12 else "tilted"
+        else:
+            branch = "no real tilt"
+        # the sign of R33: |z|^2 - |w|^2 = 1 - 2p, from a + ib = 0 (see planar_invariants)
+        sign = 1 if K.numeric(N2 - N1) >= 0 else -1
+        if definitions:
+            tilt = tuple(_reduce_named(c, definitions, K) for c in (X0, Y0))
+            R33 = sign * sp.sqrt(_reduce_named(1 - X0**2 - Y0**2, definitions, K))
+        else:
+            tilt = (_tidy(X0, K), _tidy(Y0, K))
+            R33 = sign * _tidy(sp.sqrt(sp.expand(1 - X0**2 - Y0**2)), K)
+        out.append(SelfMotionComponent((d,) + heights(X0, Y0, definitions), real, branch,
+                                       tilt + (R33,), 3, tuple(definitions.items())))
+    out.sort(key=lambda c: (not c.real, str(c.generators)))
+    return tuple(out)
+
+
+def component_point(design: Design, component: SelfMotionComponent, rng, scale: float = 0.5) -> dict:
+    """Random real actuated values on a real self-motion component (numbers, for numeric checks).
+
+    rho1y, rho2y and rho3z are drawn uniformly in [-scale, scale]; the generators (linear in
+    rho3y, rho1z, rho2z) give the rest.
+
+    Raises
+    ------
+    ValueError
+        If the component has no real point.
+    """
+    require_design(design)
+    if not component.real:
+        raise ValueError("this self-motion component has no real point")
+    free = {S.rho1y: rng.uniform(-scale, scale), S.rho2y: rng.uniform(-scale, scale),
+            S.rho3z: rng.uniform(-scale, scale)}
+    gens = [design.field.numeric(g).subs(free) for g in component.exact_generators()]
+    unknowns = [S.rho3y, S.rho1z, S.rho2z]
+    sol = sp.solve(gens, unknowns, dict=True)
+    if len(sol) != 1:
+        raise ArithmeticError("the generators do not fix rho3y, rho1z, rho2z")
+    values = {**free, **sol[0]}
+    return {str(k): float(sp.re(sp.N(values[k], 20))) for k in S.actuated}
+
+
+def self_motion_conditions(design: Design) -> list:
+    """The actuated values with a positive-dimensional DKM fibre, as a union of components.
+
+    Paper, §2.2 (Siropa's ``InfiniteEquations``): for the paper's design one component,
+    rho1y + rho2y + rho3y = 0, rho1z = rho2z = rho3z.  Computed here for any layout from the
+    closed form of the direct kinematics (:func:`planar_invariants`): the fibre is
+    positive-dimensional exactly when the passive axes are concurrent in the plan view
+    (d = 0) and the tilt of the platform (R31, R32) takes one of finitely many values, each
+    fixed by two linear conditions on the heights.  With K_1, K_2 as in
+    :func:`planar_invariants`:
+
+    * K_2 = 0: one real component, flipped horizontal platforms (the paper's case);
+    * K_1 = 0: one real component, upright horizontal platforms;
+    * otherwise: two real components of tilted platforms with
+      R33 = (|K_2| - |K_1|) / (|K_1| + |K_2|), opposite tilt directions, and, when
+      |K_1| != |K_2|, two components without any real point.
+
+    Returns
+    -------
+    list of SelfMotionComponent
+        Each with exact generators (polynomials in the actuated joints equal to zero),
+        whether it has real points, the platform's branch and tilt, and its dimension.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> [c.generators for c in self_motion_conditions(paper_design())]
+    [(rho1y + rho2y + rho3y, rho1z - rho2z, rho2z - rho3z)]
+    """
+    require_design(design)
+    with time_budget(design, "self-motion components"):
+        return list(_components(design))
 
 
 # ---------------------------------------------------------------------------

@@ -1,0 +1,276 @@
+r"""The exact numbers of a design: one number field for every leg layout.
+
+Every quantity of the study is a polynomial whose coefficients are built from
+the platform's :math:`\sqrt 3` (paper, Eqs. (7)-(9)) and the cosines and sines
+of the leg-frame angles (paper, Eqs. (4)-(6)).  When the angles are rational
+numbers of degrees, all of these lie in one real cyclotomic field
+
+.. math:: K_N = \mathbb Q(\gamma_N), \qquad \gamma_N = 2\cos(360^\circ/N),
+
+where :math:`360/N` is the largest angle dividing 30° and every leg angle.
+The generator :math:`\gamma_N` is an algebraic integer whose minimal polynomial
+is monic with integer coefficients, and :math:`2\cos(k\,360^\circ/N)` is the
+integer polynomial :math:`C_k(\gamma_N)` (:math:`C_0 = 2`, :math:`C_1 = \gamma`,
+:math:`C_{k+1} = \gamma C_k - C_{k-1}`), so every engine (SymPy, python-flint,
+Singular) computes in :math:`K_N` with :math:`\gamma_N` as one extra variable
+and its minimal polynomial as one extra relation.
+
+How results are written for a reader:
+
+* when :math:`N` divides 24 (every angle a multiple of 15°) the field lies in
+  :math:`\mathbb Q(\sqrt 2, \sqrt 3)` and results are shown with radicals;
+* otherwise the field has no such radical form and results are shown as
+  polynomials in the named design constant :math:`\gamma_N` (for example
+  :math:`\gamma_{36} = 2\cos 10^\circ`), never as nested trigonometric values.
+
+Examples
+--------
+>>> from ppps import Design, paper_design
+>>> K = design_field(paper_design())
+>>> K.N, K.degree, K.minimal_polynomial
+(12, 2, gamma12**2 - 3)
+>>> K.cos(120), K.sin(120)
+(-1/2, sqrt(3)/2)
+>>> K100 = design_field(Design(leg_angles_deg=(0, 100, -130)))
+>>> K100.N, K100.degree, K100.radicals
+(36, 6, False)
+>>> K100.cos(100)
+-gamma36**3/2 + 3*gamma36/2
+"""
+from __future__ import annotations
+
+import contextlib
+import functools
+import signal
+import threading
+import time
+
+import sympy as sp
+
+__all__ = ["DesignField", "design_field", "ComputationLimitError", "time_budget", "MAX_DEGREE",
+           "STEP_SECONDS"]
+
+#: Largest degree of a design's number field that the exact routines accept.
+MAX_DEGREE = 12
+#: Default time budget of one symbolic step (seconds).
+STEP_SECONDS = 120
+
+
+class ComputationLimitError(RuntimeError):
+    """An exact computation exceeded a limit; the message names the design, the step and the limit."""
+
+    def __init__(self, design, step: str, limit: str):
+        self.design, self.step, self.limit = design, step, limit
+        name = getattr(design, "name", None) or str(design)
+        super().__init__(f"design {name!r}: the step '{step}' exceeds the limit {limit}")
+
+
+@contextlib.contextmanager
+def time_budget(design, step: str, seconds: float = STEP_SECONDS):
+    """Stop a symbolic step that runs longer than ``seconds`` with :class:`ComputationLimitError`.
+
+    Uses a real-time timer, which is only available in the main thread; elsewhere
+    the step runs without a budget.
+
+    Examples
+    --------
+    >>> with time_budget(None, "nothing", 5):
+    ...     x = 1 + 1
+    """
+    if threading.current_thread() is not threading.main_thread() or not hasattr(signal, "setitimer"):
+        yield
+        return
+
+    def stop(signum, frame):
+        raise ComputationLimitError(design, step, f"of {seconds:g} s")
+
+    previous = signal.signal(signal.SIGALRM, stop)
+    remaining, _ = signal.getitimer(signal.ITIMER_REAL)
+    start = time.monotonic()
+    signal.setitimer(signal.ITIMER_REAL, seconds if not remaining else min(seconds, remaining))
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+        if remaining:  # an outer budget was running: give it back what is left of it
+            left = remaining - (time.monotonic() - start)
+            signal.setitimer(signal.ITIMER_REAL, max(left, 1e-3))
+
+
+def _chebyshev(k: int, g: sp.Symbol) -> sp.Expr:
+    """C_k(g) with 2 cos(k t) = C_k(2 cos t)."""
+    a, b = sp.Integer(2), g
+    if k == 0:
+        return a
+    for _ in range(k - 1):
+        a, b = b, sp.expand(g * b - a)
+    return b
+
+
+class DesignField:
+    """The number field K_N = Q(gamma_N), gamma_N = 2 cos(360°/N), of a design.
+
+    Parameters
+    ----------
+    N : int
+        A multiple of 12 (so that K_N contains sqrt(3)).
+
+    Attributes
+    ----------
+    generator : sympy.Symbol
+        gamma_N, printed ``gammaN`` (LaTeX :math:`\\gamma_{N}`).
+    minimal_polynomial : sympy.Expr
+        Its minimal polynomial (monic, integer coefficients), in ``generator``.
+    degree : int
+        [K_N : Q].
+    radicals : bool
+        True when N divides 24: results are written with square roots.
+    """
+
+    def __init__(self, N: int):
+        if N % 12:
+            raise ValueError(f"N must be a multiple of 12 (sqrt(3) must lie in the field), got {N}")
+        self.N = int(N)
+        self.generator = sp.Symbol(f"gamma{self.N}", real=True)
+        g = self.generator
+        value = 2 * sp.cos(2 * sp.pi / self.N)
+        self.minimal_polynomial = sp.minimal_polynomial(value, g)
+        self.degree = int(sp.degree(self.minimal_polynomial, g))
+        self.radicals = 24 % self.N == 0
+        self.value = value
+        self.float_value = float(value)
+        self._poly = sp.Poly(self.minimal_polynomial, g)
+
+    def __repr__(self):
+        return f"DesignField(N={self.N}, degree={self.degree})"
+
+    def __eq__(self, other):
+        return isinstance(other, DesignField) and other.N == self.N
+
+    def __hash__(self):
+        return hash(("DesignField", self.N))
+
+    # -- exact values --------------------------------------------------------------------------
+    def _steps(self, angle_deg) -> int:
+        k = sp.Rational(angle_deg) * self.N / 360
+        if not k.is_integer:
+            raise ValueError(f"{angle_deg} degrees is not a multiple of {sp.Rational(360, self.N)} degrees")
+        return int(k) % self.N
+
+    def cos_in_generator(self, angle_deg) -> sp.Expr:
+        """cos(angle) as a polynomial in the generator (reduced modulo its minimal polynomial)."""
+        return self.reduce(_chebyshev(self._steps(angle_deg), self.generator) / 2)
+
+    def cos(self, angle_deg) -> sp.Expr:
+        """cos(angle), exact: radicals in a radical field, else a polynomial in the generator."""
+        return self.from_generator(self.cos_in_generator(angle_deg))
+
+    def sin(self, angle_deg) -> sp.Expr:
+        """sin(angle) = cos(90° - angle), exact (see :meth:`cos`)."""
+        return self.cos(90 - sp.Rational(angle_deg))
+
+    @property
+    def sqrt3(self) -> sp.Expr:
+        """sqrt(3) = 2 cos 30°, in this field's form."""
+        return sp.sqrt(3) if self.radicals else 2 * self.cos_in_generator(30)
+
+    # -- moving between the reader's form and the generator form --------------------------------
+    @functools.cached_property
+    def _radical_images(self) -> dict:
+        """The square roots a radical field's values contain, written in the generator."""
+        images = {sp.sqrt(3): 2 * self.cos_in_generator(30)}
+        if self.N % 8 == 0:
+            images[sp.sqrt(2)] = 2 * self.cos_in_generator(45)
+            images[sp.sqrt(6)] = self.reduce(images[sp.sqrt(2)] * images[sp.sqrt(3)])
+        return images
+
+    def reduce(self, expr) -> sp.Expr:
+        """``expr`` with the generator reduced modulo its minimal polynomial (expanded)."""
+        expr = sp.expand(expr)
+        g = self.generator
+        if not expr.has(g) or self.degree == 1:
+            return expr.subs(g, self.value) if self.degree == 1 else expr
+        others = sorted(expr.free_symbols - {g}, key=str)
+        p = sp.Poly(expr, g, *others)
+        return sp.expand(p.rem(sp.Poly(self.minimal_polynomial, g, *others)).as_expr())
+
+    def to_generator(self, expr) -> sp.Expr:
+        """``expr`` with its square roots (radical field) replaced by polynomials in the generator."""
+        expr = sp.expand(sp.sympify(expr))
+        if self.radicals:
+            expr = sp.expand(expr.xreplace(self._radical_images))
+            leftover = [a for a in expr.atoms(sp.Pow) if a.exp.is_Rational and not a.exp.is_integer
+                        and not a.free_symbols]
+            if leftover:
+                raise ValueError(f"{leftover[0]} does not belong to the field K_{self.N}")
+        return self.reduce(expr)
+
+    def from_generator(self, expr) -> sp.Expr:
+        """The reader's form of ``expr``: radicals in a radical field, else reduced in the generator."""
+        expr = self.reduce(expr)
+        if not self.radicals:
+            return expr
+        return sp.expand(expr.xreplace({self.generator: sp.expand(self.value)}))
+
+    def lift(self, polys) -> list:
+        """Polynomials with rational coefficients in the generator (denominators cleared).
+
+        Raises
+        ------
+        ValueError
+            If a coefficient is not in this field.
+        """
+        out = []
+        for p in polys:
+            e = self.to_generator(p)
+            num, _ = sp.fraction(sp.together(e))
+            num = sp.expand(num)
+            gens = sorted(num.free_symbols, key=str) or [self.generator]
+            for c in sp.Poly(num, *gens).coeffs():
+                if not c.is_Rational:
+                    raise ValueError(f"coefficient {c} of {p} does not lie in the field K_{self.N}")
+            out.append(num)
+        return out
+
+    def numeric(self, expr):
+        """``expr`` with the generator replaced by its floating-point value."""
+        return sp.sympify(expr).subs(self.generator, sp.Float(self.float_value, 30))
+
+    def latex_definition(self) -> str:
+        r"""The generator's definition for a reader, e.g. ``\gamma_{36} = 2\cos 10^\circ``."""
+        step = sp.Rational(360, self.N)
+        return rf"{sp.latex(self.generator)} = 2\cos {sp.latex(step)}^\circ"
+
+    def sqrt_of(self, expr) -> sp.Expr:
+        """An exact square root of a non-negative element (reader's form)."""
+        value = self.from_generator(expr)
+        root = sp.sqrt(value)
+        return sp.radsimp(sp.sqrtdenest(root)) if self.radicals else root
+
+
+@functools.lru_cache(maxsize=None)
+def _field(N: int) -> DesignField:
+    return DesignField(N)
+
+
+def design_field(design, max_degree: int = MAX_DEGREE) -> DesignField:
+    """The number field of a design (leg cosines, sines and sqrt(3) all lie in it).
+
+    Raises
+    ------
+    ComputationLimitError
+        If a leg angle is not a rational number of degrees, or the field's degree
+        exceeds ``max_degree`` (the exact routines would not finish in time).
+    """
+    angles = design.leg_angles_deg
+    if not all(sp.sympify(a).is_Rational for a in angles):
+        raise ComputationLimitError(design, "number field", "of rational leg angles in degrees")
+    g = functools.reduce(sp.gcd, [sp.Rational(a) for a in angles] + [sp.Integer(30)])
+    N = int(sp.Rational(360) / g)
+    phi = int(sp.totient(N)) // 2
+    if phi > max_degree:
+        raise ComputationLimitError(
+            design, "number field", f"of degree {max_degree} (the leg angles need cos and sin of multiples "
+            f"of {sp.Rational(360, N)} degrees, a field of degree {phi})")
+    return _field(N)
