@@ -420,7 +420,7 @@ def _publish(runs: list[Run], force: bool, t0: float) -> int:
     """Generate the pages of the plan ``runs`` and build the HTML strictly; return the exit code."""
     missing = [r.output for r in runs if not r.executed.exists()]
     if missing:
-        print(f"error: executed notebooks missing for {', '.join(missing)}: run without --only first",
+        print(f"error: executed notebooks missing for {', '.join(missing)}: run `python -m ppps.book` (without --only or --variant) first",
               file=sys.stderr)
         return 1
     _generate_pages(runs)
