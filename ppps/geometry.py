@@ -128,7 +128,11 @@ def leg_frame(design: Design, leg: int) -> sp.Matrix:
     """
     require_design(design)
     leg = _leg_number(leg)
-    c, s = leg_direction(design, leg)
+    return frame_matrix(*leg_direction(design, leg))
+
+
+def frame_matrix(c, s) -> sp.Matrix:
+    """The rotation about z with cosine ``c`` and sine ``s`` (a leg frame, paper Eqs. (4)-(6))."""
     return sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
 
@@ -229,10 +233,15 @@ def vertices_in_leg_frames(design: Design) -> list:
     ``leg_frame(design, i).T * (R V_i + P)``, expanded.
     """
     require_design(design)
-    return [
-        (leg_frame(design, i).T * C).applyfunc(design.field.reduce)
-        for i, C in zip((1, 2, 3), vertices(design))
-    ]
+    frames = [leg_frame(design, i) for i in (1, 2, 3)]
+    return vertices_in_frames(frames, platform_points(design), design.field.reduce)
+
+
+def vertices_in_frames(frames, points, reduce=sp.expand) -> list:
+    """[frame_i^T (R V_i + P)] for given leg frames and platform points (symbolic layouts too)."""
+    R = rotation_matrix(S.quaternion)
+    P = sp.Matrix(S.position)
+    return [(F.T * (R * V + P)).applyfunc(reduce) for F, V in zip(frames, points)]
 
 
 def quaternion_from_matrix(R) -> np.ndarray:

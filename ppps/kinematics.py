@@ -19,7 +19,7 @@ from .design import Design, require_design
 from .geometry import vertices_in_leg_frames
 
 __all__ = [
-    "UNIT_TOLERANCE", "constraint_equations", "passive_joint_expressions",
+    "UNIT_TOLERANCE", "constraint_equations", "constraint_equations_from", "passive_joint_expressions",
     "inverse_kinematics", "home_pose", "validate_pose", "validate_real_mapping", "random_poses", "constraint_residuals",
 ]
 
@@ -47,11 +47,16 @@ def constraint_equations(design: Design) -> list:
 
 @functools.lru_cache(maxsize=None)
 def _constraint_equations(design: Design) -> tuple:
+    return tuple(constraint_equations_from(vertices_in_leg_frames(design)))
+
+
+def constraint_equations_from(legs) -> list:
+    """rho_iy - (C_i)_y and rho_iz - (C_i)_z for the vertices C_i written in their leg frames."""
     eqs = []
-    for i, c in zip((1, 2, 3), vertices_in_leg_frames(design)):
+    for i, c in zip((1, 2, 3), legs):
         eqs.append(sp.expand(S.rho[i]["y"] - c[1]))
         eqs.append(sp.expand(S.rho[i]["z"] - c[2]))
-    return tuple(eqs)
+    return eqs
 
 
 def passive_joint_expressions(design: Design) -> dict:

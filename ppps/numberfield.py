@@ -196,14 +196,13 @@ class DesignField:
         return sp.expand(p.rem(sp.Poly(self.minimal_polynomial, g, *others)).as_expr())
 
     def to_generator(self, expr) -> sp.Expr:
-        """``expr`` with its square roots (radical field) replaced by polynomials in the generator."""
+        """``expr`` with its square roots sqrt(2), sqrt(3), sqrt(6) replaced by polynomials in the generator."""
         expr = sp.expand(sp.sympify(expr))
-        if self.radicals:
-            expr = sp.expand(expr.xreplace(self._radical_images))
-            leftover = [a for a in expr.atoms(sp.Pow) if a.exp.is_Rational and not a.exp.is_integer
-                        and not a.free_symbols]
-            if leftover:
-                raise ValueError(f"{leftover[0]} does not belong to the field K_{self.N}")
+        expr = sp.expand(expr.xreplace(self._radical_images))
+        leftover = [a for a in expr.atoms(sp.Pow) if a.exp.is_Rational and not a.exp.is_integer
+                    and not a.free_symbols]
+        if leftover:
+            raise ValueError(f"{leftover[0]} does not belong to the field K_{self.N}")
         return self.reduce(expr)
 
     def from_generator(self, expr) -> sp.Expr:

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import functools
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
@@ -31,7 +32,8 @@ from . import symbols as S
 from .algebra import proportionality, reduce_unit_norm, unit_norm
 from .design import Design
 from .geometry import rotation_matrix
-from .kinematics import constraint_equations, inverse_kinematics, validate_pose
+from .kinematics import constraint_equations, constraint_equations_from, inverse_kinematics, validate_pose
+from .numberfield import time_budget
 
 __all__ = [
     "quaternion_rate_matrix", "jacobians", "parallel_singularity", "eliminate_q1",
@@ -39,6 +41,7 @@ __all__ = [
     "singular_family_orientations",
     "jacobian_function", "finite_difference_jacobian", "smallest_singular_value",
     "quaternion_product", "random_unit_quaternions", "great_circle_scan",
+    "jacobians_of", "general_parallel_singularity", "GeneralSingularity", "LAYOUT_COS", "LAYOUT_SIN", "EDGE", "THETA",
 ]
 
 _ORIENTATION = (S.q2, S.q3, S.q4)
@@ -101,29 +104,155 @@ def jacobians(design: Design):
     return A.copy(), B.copy()
 
 
-@functools.lru_cache(maxsize=None)
-def _jacobians(design: Design):
-    F = sp.Matrix(constraint_equations(design))
+def jacobians_of(equations, reduce=sp.expand):
+    """(A, B) of Eq. (20) for any six constraint equations F(pose, rho) = 0 (see :func:`jacobians`)."""
+    F = sp.Matrix(list(equations))
     T = sp.diag(sp.eye(3), quaternion_rate_matrix(S.quaternion))
-    A = (F.jacobian(S.pose) * T).applyfunc(sp.expand)
-    B = F.jacobian(S.actuated).applyfunc(sp.expand)
+    A = (F.jacobian(S.pose) * T).applyfunc(reduce)
+    B = F.jacobian(S.actuated).applyfunc(reduce)
     return A, B
 
 
 @functools.lru_cache(maxsize=None)
+def _jacobians(design: Design):
+    return jacobians_of(constraint_equations(design), design.field.reduce)
+
+
+@functools.lru_cache(maxsize=None)
 def _det_A(design: Design) -> sp.Expr:
+    """det A, exact, in the reader's form of the design's field."""
+    K = design.field
     A, _ = _jacobians(design)
-    return sp.expand(A.det(method="berkowitz"))
+    with time_budget(design, "det A (Berkowitz)"):
+        det = K.reduce(A.applyfunc(K.to_generator).det(method="berkowitz"))
+    return K.from_generator(det)
+
+
+# ---------------------------------------------------------------------------
+# The general layout: det A with the leg directions as symbols
+# ---------------------------------------------------------------------------
+#: cos and sin of the three leg-frame angles, and the platform edge, for the general layout.
+LAYOUT_COS = sp.symbols("c1:4", real=True)
+LAYOUT_SIN = sp.symbols("s1:4", real=True)
+EDGE = sp.Symbol("e", positive=True)
+#: The leg-frame angles, for the trigonometric form of the general result.
+THETA = sp.symbols("theta1:4", real=True)
+
+
+@dataclass(frozen=True)
+class GeneralSingularity:
+    """det A for a symbolic layout (every layout whose passive axes are horizontal).
+
+    ``det A = constant * |q|^2 * prod(common) * layout_factor``, exactly (no unit norm used).
+
+    Attributes
+    ----------
+    constant : sympy.Expr
+        The numeric factor times the power of the edge.
+    common : list
+        Factors that do not depend on the layout (R33 = q1^2 - q2^2 - q3^2 + q4^2 on unit quaternions).
+    layout_factor : sympy.Expr
+        The layout-dependent quadratic form, in q and the symbols c_i, s_i.
+    coefficients : dict
+        ``{"upright": (X1, Y1), "flipped": (X2, Y2)}`` with
+        layout_factor = sqrt(3) (X1 (q1^2 - q4^2) + 2 Y1 q1 q4 - X2 (q2^2 - q3^2) - 2 Y2 q2 q3),
+        X, Y written with the leg angles theta_i.
+    """
+
+    determinant: sp.Expr
+    constant: sp.Expr
+    common: list
+    layout_factor: sp.Expr
+    coefficients: dict
+
+
+@functools.lru_cache(maxsize=None)
+def general_parallel_singularity() -> GeneralSingularity:
+    """det A factored once for a symbolic layout (paper, Eq. (21), for every horizontal layout).
+
+    The constraint equations are written with the leg directions (c_i, s_i) = (cos theta_i,
+    sin theta_i) and the edge e as symbols, det A is expanded (Berkowitz) and factored over
+    Q(sqrt 3)[c, s, e, q].  The result: det A = (e^3 / 4) |q|^2 (q1^2 - q2^2 - q3^2 + q4^2) L,
+    where only L depends on the layout; L is a quadratic form in q whose coefficients are
+    trilinear in the leg directions.
+
+    Examples
+    --------
+    >>> G = general_parallel_singularity()
+    >>> G.constant, G.common
+    (e**3/4, [q1**2 - q2**2 - q3**2 + q4**2])
+    """
+    from .geometry import frame_matrix, vertices_in_frames
+    h = sp.sqrt(3) / 2
+    points = [sp.Matrix([0, 0, 0]), sp.Matrix([-h * EDGE, EDGE / 2, 0]), sp.Matrix([-h * EDGE, -EDGE / 2, 0])]
+    frames = [frame_matrix(c, s_) for c, s_ in zip(LAYOUT_COS, LAYOUT_SIN)]
+    equations = constraint_equations_from(vertices_in_frames(frames, points))
+    A, _ = jacobians_of(equations)
+    det = sp.expand(A.det(method="berkowitz"))
+    constant, pieces = sp.factor_list(det)
+    norm = unit_norm() + 1
+    const, common, layout = constant, [], sp.Integer(1)
+    for f, m in pieces:
+        if not f.free_symbols & set(S.quaternion):
+            const *= f**m
+        elif proportionality(f, norm) is not None:
+            continue
+        elif f.free_symbols & set(LAYOUT_COS + LAYOUT_SIN):
+            layout *= f**m
+        else:
+            common.append(_normalized(f))
+            const *= sp.Poly(f, *S.quaternion).LC() ** m
+    layout = sp.expand(layout)
+    trig = {**dict(zip(LAYOUT_COS, (sp.cos(t) for t in THETA))), **dict(zip(LAYOUT_SIN, (sp.sin(t) for t in THETA)))}
+    P = sp.Poly(layout, *S.quaternion)
+
+    def coefficient(monom, scale):
+        return sp.factor(sp.trigsimp(sp.fu(sp.expand(P.coeff_monomial(monom) * scale).subs(trig))))
+    q1, q2, q3, q4 = S.quaternion
+    coefficients = {"upright": (coefficient(q1**2, 1 / sp.sqrt(3)), coefficient(q1 * q4, 1 / (2 * sp.sqrt(3)))),
+                    "flipped": (coefficient(q2**2, -1 / sp.sqrt(3)), coefficient(q2 * q3, -1 / (2 * sp.sqrt(3))))}
+    return GeneralSingularity(det, sp.nsimplify(const), common, layout, coefficients)
+
+
+def _layout_values(design: Design) -> dict:
+    """The symbols of the general layout replaced by the design's exact numbers (generator form)."""
+    from .geometry import leg_direction
+    K = design.field
+    values = {EDGE: design.edge}
+    for i in (1, 2, 3):
+        c, s_ = leg_direction(design, i)
+        values[LAYOUT_COS[i - 1]] = K.to_generator(c)
+        values[LAYOUT_SIN[i - 1]] = K.to_generator(s_)
+    return values
 
 
 def _normalized(f) -> sp.Expr:
-    """``f`` made primitive with a positive leading coefficient (lex order q1 > ... > q4)."""
+    """``f`` made primitive with a positive leading coefficient (lex order q1 > ... > q4).
+
+    Coefficients may lie in a design's field (the generator gamma_N appears): the sign of
+    the leading coefficient is then read from its value.
+    """
     gens = [s for s in S.quaternion if s in f.free_symbols]
     p = sp.Poly(f, *gens)
     p = p.primitive()[1]
-    if p.LC() < 0:
+    lc = p.LC()
+    value = lc.xreplace({g: _generator_value(g) for g in lc.free_symbols}) if lc.free_symbols else lc
+    if value < 0:
         p = -p
     return p.as_expr()
+
+
+def _generator_value(symbol):
+    """2 cos(2 pi / N) for the field generator ``gammaN`` (see :mod:`ppps.numberfield`)."""
+    name = str(symbol)
+    if not (name.startswith("gamma") and name[5:].isdigit()):
+        raise ValueError(f"unexpected symbol {symbol} in a coefficient")
+    return 2 * sp.cos(2 * sp.pi / int(name[5:]))
+
+
+def _is_generator(symbol) -> bool:
+    name = str(symbol)
+    return name.startswith("gamma") and name[5:].isdigit()
 
 
 def _factor(expr):
@@ -182,21 +311,113 @@ def parallel_singularity(design: Design):
 
 @functools.lru_cache(maxsize=None)
 def _parallel_singularity(design: Design):
-    det = _det_A(design)
-    constant, factors = _factor(det)
-    norm = unit_norm() + 1
-    kept = []
-    for f, m in factors:
-        if proportionality(f, norm) is not None:
-            constant *= proportionality(f, norm) ** m
-        else:
-            kept.append((f, m))
-    kept.sort(key=_order_key)
-    product = sp.Mul(*(f**m for f, m in kept))
-    k = proportionality(det, product, modulo_unit_norm=True)
-    if k is None or sp.simplify(k - constant) != 0:  # pragma: no cover - guards the algebra above
-        raise RuntimeError("det A is not the product of its factors modulo the unit norm")
-    return sp.nsimplify(constant), kept
+    K = design.field
+    G = general_parallel_singularity()
+    values = _layout_values(design)
+    sqrt3 = K.to_generator(sp.sqrt(3))
+    layout = K.reduce(sp.expand(G.layout_factor.xreplace({sp.sqrt(3): sqrt3}).xreplace(values)))
+    constant = K.to_generator(G.constant.xreplace(values))
+    # the specialized general result must be this design's det A (computed directly)
+    det = K.to_generator(_det_A(design))
+    product = constant * (unit_norm() + 1) * sp.Mul(*G.common) * layout
+    if K.reduce(sp.expand(det - product)) != 0:  # pragma: no cover - guards the general result
+        raise RuntimeError(f"design {design.name!r}: det A differs from the specialized general factorization")
+    factors = [(f, 1) for f in G.common]
+    if layout == 0:
+        return sp.Integer(0), []
+    scalar, pieces = _split_layout_factor(layout, K, design)
+    lead = scalar
+    for f, m in pieces:
+        monic, c = _monic_in_field(f, K)
+        factors.append((monic, m))
+        lead *= c**m
+    constant = K.from_generator(K.reduce(constant * lead))
+    factors = [(K.from_generator(f), m) for f, m in factors]
+    factors.sort(key=_order_key)
+    return _tidy_constant(constant), factors
+
+
+def _tidy_constant(c):
+    return sp.nsimplify(sp.radsimp(c)) if not c.free_symbols else sp.expand(c)
+
+
+def _monic_in_field(f, K):
+    """(f / c, c) with c in K chosen so that f / c has leading coefficient 1 (lex q1 > ... > q4)
+    when c is rational, else made primitive with a positive leading coefficient."""
+    from .selfmotion import _inverse
+    p = sp.Poly(f, *S.quaternion)
+    lc = p.LC()
+    if not lc.free_symbols and lc.is_Rational:
+        g = sp.Poly(f, *S.quaternion).primitive()[0]
+        g = g if lc > 0 else -g
+        return sp.expand(f / g), g
+    return K.reduce(sp.expand(f * _inverse(lc, K))), lc
+
+
+def _split_layout_factor(layout, K, design):
+    """The layout factor L split into irreducible factors over K.
+
+    L = B_1(q1, q4) + B_2(q2, q3) with two binary forms X(a^2 - b^2) + 2 Y a b, each zero or
+    of rank two; with both non-zero L has rank four and is irreducible.  A single non-zero
+    block splits into two linear forms over K exactly when X^2 + Y^2 is a square in K,
+    which is decided by factoring t^2 - (X^2 + Y^2) over K.
+    """
+    q1, q2, q3, q4 = S.quaternion
+    P = sp.Poly(layout, *S.quaternion)
+    X1, Y1 = P.coeff_monomial(q1**2), P.coeff_monomial(q1 * q4) / 2
+    X2, Y2 = -P.coeff_monomial(q2**2), -P.coeff_monomial(q2 * q3) / 2
+    rebuilt = X1 * (q1**2 - q4**2) + 2 * Y1 * q1 * q4 - X2 * (q2**2 - q3**2) - 2 * Y2 * q2 * q3
+    if sp.expand(layout - rebuilt) != 0:  # pragma: no cover - the general result fixes this shape
+        raise RuntimeError("the layout factor is not of the form B1(q1, q4) + B2(q2, q3)")
+    blocks = [(X1, Y1, q1, q4, 1), (X2, Y2, q2, q3, -1)]
+    nonzero = [b for b in blocks if K.reduce(b[0]) != 0 or K.reduce(b[1]) != 0]
+    if len(nonzero) != 1:
+        return sp.Integer(1), [(layout, 1)]
+    X, Y, a, b, sign = nonzero[0]
+    # sign * (X (a^2 - b^2) + 2 Y a b) = sign * X (a - r1 b)(a - r2 b), r = (-Y +- sqrt(X^2 + Y^2)) / X
+    t = sp.Symbol("t")
+    N = K.reduce(X**2 + Y**2)
+    with time_budget(design, "square root in the number field"):
+        root = _field_sqrt(N, K, t)
+    if root is None:
+        return sp.Integer(1), [(layout, 1)]
+    if K.reduce(X) == 0:   # 2 Y a b
+        return K.reduce(sign * 2 * Y), [(a, 1), (b, 1)]
+    from .selfmotion import _inverse
+    invX = _inverse(X, K)
+    r1, r2 = (K.reduce(sp.expand((-Y + sg * root) * invX)) for sg in (1, -1))
+    lin1, lin2 = sp.expand(a - r1 * b), sp.expand(a - r2 * b)
+    if K.reduce(sp.expand(sign * X * lin1 * lin2 - (layout))) != 0:  # pragma: no cover
+        raise RuntimeError("the split of the layout factor does not reproduce it")
+    return K.reduce(sign * X), [(lin1, 1), (lin2, 1)]
+
+
+def _field_sqrt(N, K, t):
+    """A square root of N in K (generator form), or None when N is not a square in K."""
+    N = K.reduce(N)
+    if not N.has(K.generator):
+        r = sp.sqrt(N)
+        return r if r.is_Rational else (None if not K.radicals else _radical_sqrt(N, K))
+    value = sp.expand(K.value)
+    pieces = sp.factor_list(sp.expand(t**2 - N.xreplace({K.generator: value})), t, extension=value)[1]
+    for f, _ in pieces:
+        if sp.degree(f, t) == 1:
+            root = -sp.Poly(f, t).coeff_monomial(1) / sp.Poly(f, t).LC()
+            return K.to_generator(_to_radicals_or_generator(root, K))
+    return None
+
+
+def _radical_sqrt(N, K):
+    r = sp.sqrtdenest(sp.sqrt(K.from_generator(N)))
+    try:
+        return K.to_generator(r)
+    except ValueError:
+        return None
+
+
+def _to_radicals_or_generator(expr, K):
+    """An element written with cos(2 pi / N) (SymPy's form) back in the generator."""
+    return sp.expand(expr.xreplace({sp.cos(2 * sp.pi / K.N): K.generator / 2}))
 
 
 def eliminate_q1(factor) -> sp.Expr:
@@ -219,12 +440,15 @@ def eliminate_q1(factor) -> sp.Expr:
     q2**2 + q3**2 + 2*q4**2 - 1
     """
     f = sp.expand(sp.sympify(factor))
-    if not f.free_symbols <= set(S.quaternion):
+    if not {v for v in f.free_symbols if not _is_generator(v)} <= set(S.quaternion):
         raise ValueError(f"a factor must be a polynomial in q1..q4, got free symbols {f.free_symbols}")
     mirrored = sp.expand(f.subs(S.q1, -S.q1))
     if sp.expand(f - mirrored) != 0 and sp.expand(f + mirrored) != 0:
         f = sp.expand(f * mirrored)
     r = reduce_unit_norm(f)
+    for g in [v for v in r.free_symbols if _is_generator(v)]:
+        from .numberfield import _field
+        r = _field(int(str(g)[5:])).reduce(r)
     if S.q1 in r.free_symbols:  # pragma: no cover - f is even in q1 by construction
         raise RuntimeError("q1 was not eliminated")
     if not r.free_symbols:
