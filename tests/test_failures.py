@@ -152,7 +152,7 @@ def test_set_on_the_paper_chapters_is_refused_in_one_line(repo_copy, tools):
 @pytest.mark.parametrize("name", ["U-shaped", "u_shaped", "-u", "paper", "a/b"])
 def test_a_bad_variant_name_is_refused_in_one_line(repo_copy, tools, name):
     root = repo_copy(with_html=False)
-    proc = tools.run_driver(root, "--variant", name, "--set", "seed=7")
+    proc = tools.run_driver(root, f"--variant={name}", "--set", "seed=7")
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and "variant name" in lines[0] and "lowercase letters, digits and '-'" in lines[0]
