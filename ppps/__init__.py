@@ -30,10 +30,15 @@ __all__ += ["dkm", "selfmotion", "distance_equations", "dkm_polynomial", "direct
             "self_motion_conditions"]
 
 # Where the self-motions live: Groebner elimination (paper, end of section 3)
-from . import groebner  # noqa: E402
-from .groebner import self_motion_orientations  # noqa: E402
+from . import groebner, orientations  # noqa: E402
+from .orientations import self_motion_orientations  # noqa: E402
 
-__all__ += ["groebner", "self_motion_orientations"]
+__all__ += ["groebner", "orientations", "self_motion_orientations"]
+
+from . import numberfield  # noqa: E402
+from .numberfield import design_field  # noqa: E402
+
+__all__ += ["numberfield", "design_field"]
 
 # Parallel singularities (paper, section 3).
 from . import singularity  # noqa: E402

@@ -50,15 +50,14 @@ from . import symbols as S
 from .algebra import SQRT3, lift_sqrt3, unit_norm
 from .design import Design
 from .kinematics import constraint_equations
-from .selfmotion import self_motion_conditions
+from .numberfield import algebraic_tower
 
 __all__ = [
     "ELIMINATED", "KEPT", "ELIMINATION_ORDER", "SQRT3", "ENGINES", "TimedBasis",
     "groebner_timed", "timed", "eliminate", "available_engines", "lift_sqrt3",
     "Certificate", "membership_certificate", "lift_certificate", "IdealComparison", "compare_ideals",
     "basis_properties", "dimension", "split_by_factors", "Component", "components", "vanishes_on",
-    "self_motion_system", "self_motion_elimination", "self_motion_orientations",
-    "self_motion_conditions_on_pose", "lift_to_quaternion", "rotation_of", "sphere",
+    "lift_to_quaternion", "rotation_of", "sphere",
     "gradients_parallel", "curve_tangent_in_surface", "fibre", "poses_on_fibre",
 ]
 
@@ -73,6 +72,8 @@ ENGINES = ("sympy", "flint", "singular")
 
 #: Residual accepted by :func:`poses_on_fibre` for floating-point quaternions.
 TOLERANCE = 1e-9
+#: Longest run of one Singular call (seconds).
+SINGULAR_TIMEOUT = 120
 
 _ORDERS = {"lex": ("lex", "lp"), "grevlex": ("degrevlex", "dp")}
 
@@ -145,7 +146,7 @@ def _check_polys(polys, gens):
     if len(set(gens)) != len(gens):
         raise ValueError(f"gens must be distinct, got {gens}")
     for p in polys:
-        extra = p.free_symbols - set(gens)
+        extra = {v for v in p.free_symbols - set(gens) if not (str(v).startswith("gamma") and str(v)[5:].isdigit())}
         if extra:
             raise ValueError(f"{p} involves {sorted(map(str, extra))}, which are not among the generators")
         if not p.is_polynomial(*gens):
@@ -207,13 +208,14 @@ def _singular_basis(polys, gens, order):
     if not exe:
         raise RuntimeError("Singular is not installed (no 'Singular' on PATH)")
     names = ",".join(map(str, gens))
-    body = ",\n".join(str(sp.expand(p)).replace("**", "^") for p in polys)
+    # integer coefficients: Singular reads "g^2/3" as g^(2/3)
+    body = ",\n".join(str(sp.expand(sp.fraction(sp.together(sp.expand(p)))[0])).replace("**", "^") for p in polys)
     script = (f"ring r = 0, ({names}), {_ORDERS[order][1]};\noption(redSB);\n"
               f"ideal I = {body};\nideal G = std(I);\n"
               "int i; for (i = 1; i <= size(G); i++) { print(G[i]); }\nquit;\n")
     with tempfile.NamedTemporaryFile("w", suffix=".sing", delete=False) as fh:
         fh.write(script)
-    run = subprocess.run([exe, "-q", "--no-tty", fh.name], capture_output=True, text=True, timeout=60)
+    run = subprocess.run([exe, "-q", "--no-tty", fh.name], capture_output=True, text=True, timeout=SINGULAR_TIMEOUT)
     if run.returncode != 0:
         raise RuntimeError(f"Singular failed: {run.stderr.strip() or run.stdout.strip()}")
     table = {str(g): g for g in gens}
@@ -223,6 +225,43 @@ def _singular_basis(polys, gens, order):
         if line:
             out.append(sp.expand(sp.parse_expr(line.replace("^", "**"), local_dict=table)))
     return tuple(out)
+
+
+def _singular_eliminate(polys, eliminated, kept, label):
+    """Singular's ``eliminate`` (degree order), then the reduced lex basis in the kept variables."""
+    polys, gens = _check_polys(polys, tuple(eliminated) + tuple(kept))
+    if "singular" not in available_engines():
+        raise RuntimeError("engine 'singular' is not available here")
+    lifted, extras, relations = algebraic_tower(polys)
+    polys = lifted + relations
+    kept_all = tuple(kept) + tuple(e for e in extras if e not in kept)
+    names = ",".join(map(str, tuple(eliminated) + kept_all))
+    body = ",\n".join(str(sp.expand(sp.fraction(sp.together(sp.expand(p)))[0])).replace("**", "^") for p in polys)
+    product = "*".join(map(str, eliminated))
+    script = (f"ring r = 0, ({names}), dp;\noption(redSB);\nideal I = {body};\n"
+              f"ideal E = eliminate(I, {product});\n"
+              f"ring s = 0, ({','.join(map(str, kept_all))}), lp;\noption(redSB);\nideal E = imap(r, E);\n"
+              "ideal G = std(E);\nint i; for (i = 1; i <= size(G); i++) { print(G[i]); }\nquit;\n")
+    start = time.perf_counter()
+    exprs = _run_singular(script, kept_all)
+    seconds = time.perf_counter() - start
+    exprs = _sort(_monic(exprs, kept_all, "lex"), kept_all, "lex")
+    exprs = tuple(e for e in exprs if e.free_symbols & set(kept))
+    used = set().union(*(e.free_symbols for e in exprs)) if exprs else set()
+    gens = tuple(g for g in kept_all if g in kept or g in used)
+    return TimedBasis(exprs, gens, "lex", seconds, "singular", label)
+
+
+def _run_singular(script, gens):
+    exe = shutil.which("Singular")
+    with tempfile.NamedTemporaryFile("w", suffix=".sing", delete=False) as fh:
+        fh.write(script)
+    run = subprocess.run([exe, "-q", "--no-tty", fh.name], capture_output=True, text=True, timeout=SINGULAR_TIMEOUT)
+    if run.returncode != 0 or "?" in run.stdout:
+        raise RuntimeError(f"Singular failed: {run.stderr.strip() or run.stdout.strip()[:300]}")
+    table = {str(g): g for g in gens}
+    return tuple(sp.expand(sp.parse_expr(line.strip().replace("^", "**"), local_dict=table))
+                 for line in run.stdout.splitlines() if line.strip())
 
 
 _ENGINE_FUNCTIONS = {"sympy": _sympy_basis, "flint": _flint_basis, "singular": _singular_basis}
@@ -239,10 +278,11 @@ def groebner_timed(polys, gens, order: str = "lex", engine: str = "sympy", label
         The variables, greatest first.
     order : {"lex", "grevlex"}
     engine : {"sympy", "flint", "singular"}
-        ``"flint"`` and ``"singular"`` take rational coefficients; sqrt(3)
-        is then replaced by :data:`SQRT3`, which is appended as the smallest
-        generator together with the relation ``s**2 - 3`` (see
-        :func:`lift_sqrt3`).  Their bases are made monic like SymPy's.
+        ``"flint"`` and ``"singular"`` take rational coefficients: algebraic
+        constants (sqrt(3) as :data:`SQRT3`, a design's generator gamma_N, other
+        square roots) are appended as the smallest generators together with their
+        relations (:func:`ppps.numberfield.algebraic_tower`); SymPy does the same
+        when gamma_N appears.  Bases are made monic like SymPy's.
     label : str
         A description used when the result is displayed.
 
@@ -259,16 +299,14 @@ def groebner_timed(polys, gens, order: str = "lex", engine: str = "sympy", label
         raise ValueError(f"order must be one of {sorted(_ORDERS)}, got {order!r}")
     if engine not in ENGINES:
         raise ValueError(f"engine must be one of {ENGINES}, got {engine!r}")
-    if engine != "sympy":
-        if engine not in available_engines():
-            raise RuntimeError(f"engine {engine!r} is not available here")
-        needs_s = any(p.has(sp.sqrt(3)) for p in polys)
-        polys = lift_sqrt3(polys)
-        if needs_s:
-            if SQRT3 in gens:
-                raise ValueError(f"{SQRT3} is reserved for sqrt(3) in the {engine} engine")
-            gens = gens + (SQRT3,)
-            polys = polys + [SQRT3**2 - 3]
+    if engine != "sympy" and engine not in available_engines():
+        raise RuntimeError(f"engine {engine!r} is not available here")
+    lifted, extras, relations = algebraic_tower(polys)
+    if extras:
+        if set(extras) & set(gens):
+            raise ValueError(f"{sorted(map(str, set(extras) & set(gens)))} are reserved for algebraic constants")
+        gens = gens + tuple(e for e in extras if e not in gens)
+        polys = lifted + relations
     start = time.perf_counter()
     exprs = _ENGINE_FUNCTIONS[engine](polys, gens, order)
     seconds = time.perf_counter() - start
@@ -316,10 +354,14 @@ def eliminate(polys, eliminated, kept, engine: str = "sympy", label: str = "") -
     eliminated, kept = tuple(eliminated), tuple(kept)
     if set(eliminated) & set(kept):
         raise ValueError("a variable cannot be both eliminated and kept")
+    if engine == "singular":
+        return _singular_eliminate(polys, eliminated, kept, label)
     full = groebner_timed(polys, eliminated + kept, "lex", engine)
     drop = set(eliminated)
-    exprs = tuple(e for e in full.exprs if not (e.free_symbols & drop))
-    gens = tuple(g for g in full.gens if g not in drop)
+    # keep the elements free of the eliminated variables, less the relations of algebraic constants
+    exprs = tuple(e for e in full.exprs if not (e.free_symbols & drop) and e.free_symbols & set(kept))
+    used = set().union(*(e.free_symbols for e in exprs)) if exprs else set()
+    gens = tuple(g for g in full.gens if g not in drop and (g in kept or g in used))
     return TimedBasis(exprs, gens, "lex", full.seconds, engine, label, full_size=len(full.exprs))
 
 
@@ -673,91 +715,6 @@ def components(basis, gens, order: str = "lex") -> list:
         out.append(Component(p, gens, dim, pts))
     out.sort(key=lambda c: (-c.dimension, [str(e) for e in c.exprs]))
     return out
-
-
-# ---------------------------------------------------------------------------
-# The self-motion elimination (Eq. (23))
-# ---------------------------------------------------------------------------
-def self_motion_system(design: Design, with_unit_norm: bool = True) -> list:
-    """The polynomials whose common zeros are the poses of the self-motion.
-
-    The six constraint equations (Eqs. (12)-(17)), the self-motion conditions
-    on the actuated joints as computed by
-    :func:`ppps.selfmotion.self_motion_conditions` and, unless ``with_unit_norm`` is False, the
-    unit-norm relation of the quaternion.
-
-    Examples
-    --------
-    >>> from ppps import paper_design
-    >>> len(self_motion_system(paper_design()))
-    10
-    """
-    if not isinstance(design, Design):
-        raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
-    polys = list(constraint_equations(design)) + list(self_motion_conditions(design))
-    if with_unit_norm:
-        polys.append(unit_norm())
-    return polys
-
-
-def self_motion_elimination(design: Design, with_unit_norm: bool = True, engine: str = "sympy") -> TimedBasis:
-    """Eq. (23) recomputed and timed: the elimination ideal of :func:`self_motion_system` in q2, q3, q4.
-
-    Lex order :data:`ELIMINATION_ORDER`; with an integer engine the result
-    is in Q[q2, q3, q4, s] and holds ``s**2 - 3``.
-    """
-    label = "elimination ideal in (q2, q3, q4)" + ("" if with_unit_norm else ", without the unit norm")
-    return eliminate(self_motion_system(design, with_unit_norm), ELIMINATED, KEPT, engine, label)
-
-
-def self_motion_orientations(design: Design) -> sp.GroebnerBasis:
-    """The reduced lex basis (q2 > q3 > q4) of the orientations admitting a self-motion (Eq. (23)).
-
-    Elimination of the actuated joints, the position and q1 from the
-    constraint equations, the self-motion conditions and the unit-norm
-    relation, in the lex order :data:`ELIMINATION_ORDER`.
-
-    Examples
-    --------
-    >>> from ppps import paper_design
-    >>> G = self_motion_orientations(paper_design())
-    >>> G.gens, len(G.exprs)
-    ((q2, q3, q4), 5)
-    >>> G.exprs[-1]
-    q4**3 - q4
-    """
-    return self_motion_elimination(design).basis()
-
-
-def self_motion_conditions_on_pose(design: Design) -> list:
-    """The self-motion conditions written in the pose: joints replaced by the constraint equations.
-
-    Each constraint equation is ``rho - (function of the pose)`` for one
-    actuated joint; substituting these into the conditions of
-    :func:`ppps.selfmotion.self_motion_conditions` gives polynomials in the
-    pose alone; they are returned row-reduced (the same linear span, hence the
-    same ideal).  For the paper's design they are q1*q2 + q3*q4,
-    q1*q3 - q2*q4 and q1*q4: free of x, y, z (paper, section 3, last paragraph).
-
-    Examples
-    --------
-    >>> from ppps import paper_design
-    >>> self_motion_conditions_on_pose(paper_design())
-    [q1*q2 + q3*q4, q1*q3 - q2*q4, q1*q4]
-    """
-    if not isinstance(design, Design):
-        raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
-    joint_values = {}
-    for eq in constraint_equations(design):
-        (rho,) = [a for a in S.actuated if eq.has(a)]
-        joint_values[rho] = sp.solve(eq, rho)[0]
-    on_pose = [sp.expand(c.subs(joint_values)) for c in self_motion_conditions(design)]
-    monomials = sorted(set().union(*(sp.Poly(p, *S.pose).monoms() for p in on_pose)), reverse=True)
-    matrix = sp.Matrix([[sp.Poly(p, *S.pose).coeff_monomial(m) for m in monomials] for p in on_pose])
-    rref, pivots = matrix.rref(simplify=True)
-    rows = [sum((sp.nsimplify(rref[i, j]) * sp.Mul(*[v**k for v, k in zip(S.pose, m)])
-                 for j, m in enumerate(monomials)), sp.Integer(0)) for i in range(len(pivots))]
-    return [sp.expand(r) for r in rows]
 
 
 def lift_to_quaternion(component: Component) -> list:

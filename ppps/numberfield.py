@@ -273,3 +273,90 @@ def design_field(design, max_degree: int = MAX_DEGREE) -> DesignField:
             design, "number field", f"of degree {max_degree} (the leg angles need cos and sin of multiples "
             f"of {sp.Rational(360, N)} degrees, a field of degree {phi})")
     return _field(N)
+
+
+def algebraic_tower(polys, field: DesignField | None = None):
+    """Polynomials with algebraic coefficients as polynomials over Q with extra variables.
+
+    Every engine (SymPy, python-flint, Singular) then computes over Q: each algebraic
+    constant becomes a variable, smaller than every other, with its defining relation.
+
+    * the generator gamma_N of a design's field (symbol ``gammaN``) with its minimal polynomial;
+    * sqrt(2), sqrt(3), sqrt(6): written in the generator of ``field`` (or of K_24 / K_12 when
+      ``field`` is None; K_12 = Q(sqrt 3) uses the variable ``s`` with s^2 - 3);
+    * any other square root sqrt(b): a new variable r_k with r_k^2 - b (b lifted first).
+
+    Returns
+    -------
+    (list, tuple, list)
+        The lifted polynomials (denominators cleared), the extra variables (greatest first)
+        and their relations.  With no algebraic constant the polynomials come back unchanged
+        and the other two are empty.
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x")
+    >>> algebraic_tower([x**2 - sp.sqrt(3)])
+    ([x**2 - s], (s,), [s**2 - 3])
+    """
+    polys = [sp.expand(sp.sympify(p)) for p in polys]
+    gammas = sorted({v for p in polys for v in p.free_symbols if str(v).startswith("gamma") and str(v)[5:].isdigit()},
+                    key=str)
+    roots = {a for p in polys for a in p.atoms(sp.Pow) if a.exp == sp.Rational(1, 2) and a.free_symbols <= set(gammas)}
+    if field is None:
+        if gammas:
+            field = _field(int(str(gammas[0])[5:]))
+        elif roots & {sp.sqrt(2), sp.sqrt(6)}:
+            field = _field(24)
+        elif sp.sqrt(3) in roots:
+            field = None
+    if field is None and not roots:
+        return polys, (), []
+    relations, extras = [], []
+    if field is None:       # only sqrt(3) and foreign roots: the variable s
+        s = sp.Symbol("s")
+        images = {sp.sqrt(3): s} if sp.sqrt(3) in roots else {}
+        base_relations = [s**2 - 3] if images else []
+        base_extras = [s] if images else []
+
+        def to_gen(e):
+            return sp.expand(sp.expand(e).xreplace(images))
+        reduce = sp.expand
+    else:
+        base_relations = [field.minimal_polynomial] if field.degree > 1 else []
+        base_extras = [field.generator] if field.degree > 1 else []
+        images = dict(field._radical_images)
+
+        def to_gen(e):
+            return sp.expand(sp.expand(e).xreplace(images))
+        reduce = field.reduce
+    foreign = {}
+    counter = 0
+
+    def lift(e):
+        nonlocal counter
+        e = to_gen(e)
+        while True:
+            pending = [a for a in e.atoms(sp.Pow) if a.exp == sp.Rational(1, 2) and a not in foreign
+                       and a.free_symbols <= set(gammas) | set(foreign.values())]
+            if not pending:
+                break
+            # innermost first: a root whose base holds no other pending root
+            inner = [a for a in pending if not any(b != a and a.base.has(b) for b in pending)]
+            for a in inner:
+                counter += 1
+                r = sp.Symbol(f"r{counter}")
+                foreign[a] = r
+                relations.append(sp.expand(r**2 - lift(a.base)))
+                extras.append(r)
+            e = sp.expand(e.xreplace(foreign))
+        e = sp.expand(e.xreplace(foreign))
+        return reduce(e) if field is not None else e
+    lifted = [lift(p) for p in polys]
+    out = []
+    for e in lifted:
+        num, _ = sp.fraction(sp.together(e))
+        out.append(sp.expand(num))
+    extras = extras[::-1] + base_extras
+    relations = relations + base_relations
+    return out, tuple(extras), relations

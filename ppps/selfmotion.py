@@ -26,7 +26,7 @@ from .design import Design, require_design
 from .dkm import dkm_polynomial
 from .numberfield import time_budget
 
-__all__ = ["self_motion_conditions", "SelfMotionComponent", "planar_invariants", "PlanarInvariants",
+__all__ = ["self_motion_conditions", "self_motion_union", "SelfMotionComponent", "planar_invariants", "PlanarInvariants",
            "component_point", "SelfMotionLocus", "self_motion_locus", "real_zero_set_of_form",
            "solution_components", "cardanic_family", "family_residuals", "cardanic_geometry", "locus_values",
            "cardanic_numeric", "cardanic_drawing", "axes_concurrency_condition", "dropped_condition_polynomials"]
@@ -278,7 +278,7 @@ def _tidy(e, K):
     return e
 
 
-def _tilt_points(design: Design) -> list:
+def _tilt_points(design: Design, symbols_only: bool = False) -> list:
     """The tilts (R31, R32) on which the DKM fibre can be positive-dimensional (K_1, K_2 both non-zero).
 
     Solves a + i b = 0 on the unit quaternions in the variables u = R31 + i R32,
@@ -302,6 +302,8 @@ def _tilt_points(design: Design) -> list:
     gens = (p, iu, X, Y) + ((g,) if K.degree > 1 else ())
     G = sp.groebner(system, *gens, order="lex")
     kept = [e for e in G.exprs if not e.has(p) and not e.has(iu) and e.has(X, Y)]
+    if symbols_only:
+        return kept, X, Y
     shaped = _shape_solution(kept, X, Y, K)
     if shaped is not None:
         return shaped
@@ -436,6 +438,45 @@ def _components(design: Design) -> tuple:
                                        tilt + (R33,), 3, tuple(definitions.items())))
     out.sort(key=lambda c: (not c.real, str(c.generators)))
     return tuple(out)
+
+
+@functools.lru_cache(maxsize=None)
+def _union(design: Design) -> tuple:
+    from .geometry import platform_points
+    K = design.field
+    comps = _components(design)
+    if all(not c.constants for c in comps) or len(comps) == 1:
+        return None
+    kept, X, Y = _tilt_points(design, symbols_only=True)
+    e = K.to_generator(design.edge)
+    sqrt3 = K.to_generator(sp.sqrt(3))
+    Ye = (S.rho2z - S.rho3z) / e
+    Xe = (2 * S.rho1z - S.rho2z - S.rho3z) * sqrt3 / (3 * e)
+    gens = [K.to_generator(comps[0].generators[0])]
+    for f in kept:
+        gens.append(K.reduce(sp.expand(f.subs({X: Xe, Y: Ye}, simultaneous=True))))
+    return tuple(K.from_generator(g) for g in gens)
+
+
+def self_motion_union(design: Design) -> list:
+    """Exact generators over the design's field of the union of all self-motion components.
+
+    For a layout whose components need square roots outside its number field (named in
+    :attr:`SelfMotionComponent.constants`), the components are conjugate and their union is
+    defined over the field itself: the concurrency condition d and the polynomials in the
+    tilt (R31, R32) of :func:`_tilt_points`, written in the heights.  For the other layouts
+    this is ``None``'s counterpart: the union is given by the components themselves, and
+    ``None`` is returned.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> self_motion_union(paper_design()) is None
+    True
+    """
+    require_design(design)
+    u = _union(design)
+    return None if u is None else list(u)
 
 
 def component_point(design: Design, component: SelfMotionComponent, rng, scale: float = 0.5) -> dict:
