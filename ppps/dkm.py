@@ -149,7 +149,7 @@ def _dkm_poly(design):
     K = design.field
     g = K.generator
     gens = (S.rho2x, S.rho3x, S.rho1x) + S.actuated + (g,)
-    e12, e13, e23 = (sp.Poly(e, *gens, domain=sp.QQ) for e in K.lift(_distance_equations(design)))
+    e12, e13, e23 = (sp.Poly(K.to_generator(e), *gens, domain=sp.QQ) for e in _distance_equations(design))
     modulus = sp.Poly(K.minimal_polynomial, *gens, domain=sp.QQ)
 
     def reduce_field(poly):

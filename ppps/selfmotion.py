@@ -27,9 +27,10 @@ from .dkm import dkm_polynomial
 from .numberfield import time_budget
 
 __all__ = ["self_motion_conditions", "self_motion_union", "SelfMotionComponent", "planar_invariants", "PlanarInvariants",
-           "component_point", "SelfMotionLocus", "self_motion_locus", "real_zero_set_of_form",
+           "component_point", "real_zero_set_of_form",
            "solution_components", "cardanic_family", "family_residuals", "cardanic_geometry", "locus_values",
-           "cardanic_numeric", "cardanic_drawing", "axes_concurrency_condition", "dropped_condition_polynomials"]
+           "horizontal_component", "cardanic_numeric", "cardanic_drawing", "fit_circle", "axes_concurrency_condition",
+           "restricted_polynomial", "dropped_condition_polynomials"]
 
 
 def real_zero_set_of_form(form, variables):
@@ -64,88 +65,6 @@ def real_zero_set_of_form(form, variables):
     rref, pivots = H.rref()
     v = sp.Matrix(variables)
     return [sp.expand((rref[i, :] * v)[0]) for i in range(len(pivots))]
-
-
-class SelfMotionLocus:
-    """How :func:`self_motion_conditions` found the locus (kept for display).
-
-    Attributes
-    ----------
-    leading_coefficient : sympy.Expr
-        Leading coefficient of the DKM polynomial, factored.
-    height_equations : list
-        Linear equations of its real zero set.
-    restricted_coefficients : list
-        The DKM polynomial's coefficients on that set (highest degree first).
-    common_factor : sympy.Expr
-        Their greatest common divisor.
-    cofactor_basis : list
-        Groebner basis of the cofactors (``[1]``: no common zero, complex or real).
-    conditions : list
-        The resulting conditions (expressions equal to zero).
-    """
-
-    def __init__(self, **kw):
-        self.__dict__.update(kw)
-
-    def __repr__(self):
-        return f"SelfMotionLocus(conditions={self.conditions})"
-
-
-@functools.lru_cache(maxsize=None)
-def _locus(design: Design) -> SelfMotionLocus:
-    poly = dkm_polynomial(design)
-    coeffs = [sp.expand(c) for c in poly.all_coeffs()]
-    heights = [S.rho[i]["z"] for i in (1, 2, 3)]
-    lead = sp.factor(coeffs[0])
-    _, factors = sp.factor_list(coeffs[0])
-    equations = None
-    for f, _mult in factors:
-        if not f.free_symbols:
-            continue
-        eqs = real_zero_set_of_form(f, sorted(f.free_symbols, key=str))
-        if eqs is None:
-            raise NotImplementedError(
-                f"the leading coefficient has a factor {f} that is not a semidefinite quadratic form; "
-                "its real zero set is not handled")
-        if equations is not None:
-            raise NotImplementedError("the leading coefficient has several factors with real zeros")
-        equations = eqs
-    if equations is None:
-        # the leading coefficient never vanishes: the DKM is always finite
-        return SelfMotionLocus(leading_coefficient=lead, height_equations=[], restricted_coefficients=coeffs,
-                               common_factor=sp.Integer(1), cofactor_basis=[sp.Integer(1)],
-                               conditions=[sp.Integer(1)])
-    solved = sp.solve(equations, sorted({s for e in equations for s in e.free_symbols}, key=str), dict=True)
-    if len(solved) != 1:
-        raise NotImplementedError("could not parameterize the zero set of the leading coefficient")
-    on_set = solved[0]
-    restricted = [sp.expand(c.subs(on_set)) for c in coeffs]
-    nonzero = [c for c in restricted if c != 0]
-    g = nonzero[0]
-    for c in nonzero[1:]:
-        g = sp.gcd(g, c, extension=True) if g != 1 else g
-    cofactors = [sp.cancel(c / g) for c in nonzero]
-    gens = sorted(set().union(*(c.free_symbols for c in cofactors)) or {S.rho1y}, key=str)
-    basis = list(sp.groebner(cofactors, *gens, order="grevlex", extension=True).exprs)
-    if basis != [1]:
-        raise NotImplementedError(f"the cofactors have common zeros ({basis}); not handled")
-    parts = [f for f, _ in sp.factor_list(g, extension=True)[1] if f.free_symbols]
-    # present the height equations as equalities of consecutive heights when they say "all equal"
-    if len(equations) == 2 and set().union(*(e.free_symbols for e in equations)) == set(heights):
-        kernel = sp.Matrix([[sp.Poly(e, *heights).coeff_monomial(h) for h in heights] for e in equations]).nullspace()
-        if len(kernel) == 1 and kernel[0] == sp.Matrix([1, 1, 1]) * kernel[0][0]:
-            equations = [heights[0] - heights[1], heights[1] - heights[2]]
-    conditions = [sp.expand(p) for p in parts] + equations
-    return SelfMotionLocus(leading_coefficient=lead, height_equations=equations, restricted_coefficients=restricted,
-                           common_factor=sp.factor(g), cofactor_basis=basis, conditions=conditions)
-
-
-def self_motion_locus(design: Design) -> SelfMotionLocus:
-    """The steps behind :func:`self_motion_conditions` (for the chapter's display)."""
-    if not isinstance(design, Design):
-        raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
-    return _locus(design)
 
 
 @dataclass(frozen=True)
@@ -493,13 +412,16 @@ def component_point(design: Design, component: SelfMotionComponent, rng, scale: 
     require_design(design)
     if not component.real:
         raise ValueError("this self-motion component has no real point")
-    free = {S.rho1y: rng.uniform(-scale, scale), S.rho2y: rng.uniform(-scale, scale),
-            S.rho3z: rng.uniform(-scale, scale)}
-    gens = [design.field.numeric(g).subs(free) for g in component.exact_generators()]
-    unknowns = [S.rho3y, S.rho1z, S.rho2z]
+    gens = [design.field.numeric(g) for g in component.exact_generators()]
+    d = gens[0]
+    solved_y = next(r for r in (S.rho3y, S.rho2y, S.rho1y) if d.coeff(r) != 0)
+    free = {r: rng.uniform(-scale, scale) for r in (S.rho1y, S.rho2y, S.rho3y) if r != solved_y}
+    free[S.rho3z] = rng.uniform(-scale, scale)
+    gens = [g.subs(free) for g in gens]
+    unknowns = [solved_y, S.rho1z, S.rho2z]
     sol = sp.solve(gens, unknowns, dict=True)
     if len(sol) != 1:
-        raise ArithmeticError("the generators do not fix rho3y, rho1z, rho2z")
+        raise ArithmeticError("the generators do not fix the dependent joints")
     values = {**free, **sol[0]}
     return {str(k): float(sp.re(sp.N(values[k], 20))) for k in S.actuated}
 
@@ -541,23 +463,13 @@ def self_motion_conditions(design: Design) -> list:
 # ---------------------------------------------------------------------------
 # The complete solution set at exact actuated values (Groebner splitting)
 # ---------------------------------------------------------------------------
-from .algebra import SQRT3 as _S3  # noqa: E402  (sqrt(3) as a variable, shared with the elimination)
-
-
-def _to_s(expr):
-    return sp.expand(sp.expand(expr).subs(sp.sqrt(3), _S3))
-
-
-def _from_s(expr):
-    return sp.expand(expr.subs(_S3, sp.sqrt(3)))
-
-
 def solution_components(design: Design, actuated: dict) -> list:
     """Split the DKM solution set at exact actuated values into irreducible pieces.
 
     The six constraint equations (paper, Eqs. (12)-(17)) with the given
     actuated values, plus the unit-norm relation, are brought to a lex
-    Groebner basis (sqrt(3) as a variable s with s^2 = 3); whenever a basis
+    Groebner basis over the design's number field (its generator gamma_N as
+    the smallest variable, with its minimal polynomial); whenever a basis
     element factors, the set splits along the factors and each piece is
     treated again.  Pieces contained in another piece are dropped.
 
@@ -569,10 +481,11 @@ def solution_components(design: Design, actuated: dict) -> list:
     Returns
     -------
     list of dict
-        One per piece: ``basis`` (Groebner basis, sqrt(3) restored),
-        ``dimension`` (0 for isolated points, else the number of free
-        parameters), ``points`` (the real points of a 0-dimensional piece as
-        pose dicts, with q1 >= 0 after identifying q and -q).
+        One per piece: ``basis`` (Groebner basis in the field's reader form, the minimal
+        polynomial left out), ``dimension`` (0 for isolated points, else the number of free
+        parameters), ``points`` (the real points of a 0-dimensional piece as pose dicts,
+        exact, with q1 >= 0 after identifying q and -q), ``r33`` (for each point, or for a
+        positive-dimensional piece the value on it when it is constant, as a float).
 
     Examples
     --------
@@ -583,99 +496,193 @@ def solution_components(design: Design, actuated: dict) -> list:
     """
     from .algebra import unit_norm
     from .kinematics import constraint_equations
-    if not isinstance(design, Design):
-        raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
+    from .groebner import dimension, split_by_factors  # lazy: ppps.groebner is heavy
+    require_design(design)
     subs = {S.by_name(str(k)) if not isinstance(k, sp.Symbol) else k: sp.nsimplify(v) for k, v in actuated.items()}
     if set(subs) != set(S.actuated):
         raise ValueError("actuated must give exactly rho1y, rho1z, rho2y, rho2z, rho3y, rho3z")
-    polys = [_to_s(e.subs(subs)) for e in constraint_equations(design)] + [unit_norm(), _S3**2 - 3]
-    gens = (S.x, S.y, S.z, S.q4, S.q1, S.q2, S.q3, _S3)
-    from .groebner import dimension, split_by_factors  # lazy: ppps.groebner imports this module
-    pieces = [sp.groebner(list(p), *gens, order="lex") for p in split_by_factors(polys, gens, "lex")]
-    # drop pieces contained in others (every generator of the bigger ideal reduces to 0 in the smaller one)
-    kept = []
-    for i, g in enumerate(pieces):
-        contained = any(j != i and (h.exprs != g.exprs) and all(g.contains(p) for p in h.exprs)
-                        for j, h in enumerate(pieces))
-        if not contained and all(g.exprs != k.exprs for k in kept):
-            kept.append(g)
+    K = design.field
+    g = K.generator
+    polys = K.lift([e.subs(subs) for e in constraint_equations(design)]) + [unit_norm()]
+    gens = (S.x, S.y, S.z, S.q4, S.q1, S.q2, S.q3)
+    if K.degree > 1:
+        polys.append(K.minimal_polynomial)
+        gens = gens + (g,)
+    with time_budget(design, "solution set at exact actuated values (Groebner splitting)"):
+        pieces = [sp.groebner(list(p), *gens, order="lex") for p in split_by_factors(polys, gens, "lex")]
+        kept = []
+        for i, G in enumerate(pieces):
+            contained = any(j != i and (H.exprs != G.exprs) and all(G.contains(p) for p in H.exprs)
+                            for j, H in enumerate(pieces))
+            if not contained and all(G.exprs != k.exprs for k in kept):
+                kept.append(G)
     out = []
-    for g in kept:
-        basis = [_from_s(p) for p in g.exprs if p != _S3**2 - 3]
-        dim = dimension(g.exprs, gens)
-        points = []
+
+    def num(v):
+        return complex(sp.N(K.numeric(v), 20))
+
+    for G in kept:
+        basis = []
+        for p in G.exprs:
+            if sp.expand(p - K.minimal_polynomial) == 0:
+                continue
+            lc = sp.Poly(p, *gens[:7]).LC()      # a constant of the field: make the element monic
+            basis.append(K.from_generator(K.reduce(sp.expand(p * _inverse(lc, K)))))
+        dim = dimension(G.exprs, gens)
+        points, r33 = [], []
         if dim == 0:
             for sol in sp.solve(basis, list(S.pose), dict=True):
-                if all(sp.im(v) == 0 for v in sol.values()):
-                    pt = {str(k): sp.nsimplify(sol[k]) for k in S.pose}
-                    if pt["q1"] < 0 or (pt["q1"] == 0 and [pt[k] for k in ("q2", "q3", "q4") if pt[k] != 0][0] < 0):
-                        pt = dict(pt, **{k: -pt[k] for k in ("q1", "q2", "q3", "q4")})
-                    if pt not in points:
-                        points.append(pt)
-        if dim == 0 and points and all(any(pt in c["points"] for c in out) for pt in points):
+                if not all(str(k) in map(str, sol) or k in sol for k in S.pose):
+                    continue
+                values = {str(k): num(sol[k]) for k in S.pose}
+                if any(abs(v.imag) > 1e-12 for v in values.values()):
+                    continue
+                pt = {str(k): _reader_form(sol[k], K) for k in S.pose}
+                fl = {k: v.real for k, v in values.items()}
+                lead = next(fl[k] for k in ("q1", "q2", "q3", "q4") if abs(fl[k]) > 1e-12)
+                if lead < 0:
+                    pt = dict(pt, **{k: -pt[k] for k in ("q1", "q2", "q3", "q4")})
+                    fl = dict(fl, **{k: -fl[k] for k in ("q1", "q2", "q3", "q4")})
+                if not any(all(abs(fl[k] - q["float"][k]) < 1e-12 for k in fl) for q in points):
+                    points.append({"exact": pt, "float": fl})
+        if dim == 0 and not points:
+            continue   # no real point
+        if dim == 0 and all(any(all(abs(p["float"][k] - q["float"][k]) < 1e-12 for k in p["float"])
+                                for c in out for q in c["_points"]) for p in points):
             continue  # the same orientations as a piece already listed (q and -q)
-        out.append({"basis": basis, "dimension": dim, "points": points})
+        if dim == 0:
+            r33 = [2 * p["float"]["q1"]**2 + 2 * p["float"]["q4"]**2 - 1 for p in points]
+        else:
+            # R33 = 2 q1^2 + 2 q4^2 - 1 on the piece: constant when it reduces to a number
+            _, rem = sp.reduced(2 * S.q1**2 + 2 * S.q4**2 - 1, list(G.exprs), *gens, order="lex")
+            rem = K.from_generator(rem)
+            r33 = [float(K.numeric(rem))] if not (rem.free_symbols - {g}) else []
+        out.append({"basis": basis, "dimension": dim, "points": [p["exact"] for p in points],
+                    "float_points": [p["float"] for p in points], "r33": r33, "_points": points})
+    for c in out:
+        del c["_points"]
     return out
 
 
+def _reader_form(v, K):
+    """An exact value in the field's reader form when it is a polynomial in the generator, else as is."""
+    try:
+        return K.from_generator(K.to_generator(v))
+    except (sp.PolynomialError, ValueError):
+        return sp.radsimp(v)
+
+
 # ---------------------------------------------------------------------------
-# The Cardanic family, symbolically
+# The Cardanic family, symbolically (components of horizontal platforms)
 # ---------------------------------------------------------------------------
 #: cos and sin of the half angle t of the family (the platform turns by 2 t about z).
 c_t, s_t = sp.symbols("c_t s_t", real=True)
-#: The common height of the three legs on the self-motion locus.
+#: The common height of the three legs on a self-motion component of horizontal platforms.
 h = sp.Symbol("h", real=True)
 
 
-def _circle_reduce(expr):
-    """Remainder modulo c_t^2 + s_t^2 - 1 (zero iff the expression vanishes for every angle t)."""
-    expr = sp.expand(expr)
+def _circle_reduce(expr, K=None):
+    """Remainder modulo c_t^2 + s_t^2 - 1 (and the field's minimal polynomial): zero iff the
+    expression vanishes for every angle t."""
+    expr = sp.expand(expr if K is None else K.to_generator(expr))
     if expr == 0:
         return sp.Integer(0)
-    gens = [s_t, c_t] + sorted(expr.free_symbols - {c_t, s_t}, key=str)
-    return sp.expand(sp.reduced(expr, [c_t**2 + s_t**2 - 1], *gens, order="lex")[1])
+    rel = [c_t**2 + s_t**2 - 1]
+    extra = []
+    if K is not None and K.degree > 1 and expr.has(K.generator):
+        rel.append(K.minimal_polynomial)
+        extra = [K.generator]
+    gens = [s_t, c_t] + sorted(expr.free_symbols - {c_t, s_t} - set(extra), key=str) + extra
+    r = sp.expand(sp.reduced(expr, rel, *gens, order="lex")[1])
+    return K.from_generator(r) if K is not None else r
 
 
-def locus_values() -> dict:
-    """A generic point of the self-motion locus: rho3y = -rho1y - rho2y, all heights h."""
-    return {S.rho3y: -S.rho1y - S.rho2y, S.rho1z: h, S.rho2z: h, S.rho3z: h}
+def _field_normal(v, K):
+    """A rational expression whose denominator lies in the field, as a reduced polynomial."""
+    num, den = sp.fraction(sp.together(sp.expand(v)))
+    den = sp.expand(den)
+    if den.free_symbols - {K.generator} or den.has(sp.I):
+        raise ArithmeticError(f"the denominator {den} is not a constant of the field")
+    return K.reduce(sp.expand(num) * _inverse(den, K))
+
+
+def horizontal_component(design: Design):
+    """The first real self-motion component of horizontal platforms (flipped or upright), or None."""
+    for c in self_motion_conditions(design):
+        if c.real and c.branch in ("flipped", "upright"):
+            return c
+    return None
+
+
+def _horizontal(design, component):
+    component = horizontal_component(design) if component is None else component
+    if component is None or component.branch not in ("flipped", "upright"):
+        raise ValueError(f"design {design.name!r}: no self-motion component of horizontal platforms "
+                         "(flipped or upright); the symbolic Cardanic family needs one")
+    return component
+
+
+def locus_values(design: Design | None = None, component: SelfMotionComponent | None = None) -> dict:
+    """A generic point of a horizontal self-motion component: one rho_iy from d = 0, all heights h.
+
+    Without arguments: the paper's locus rho3y = -rho1y - rho2y, rho1z = rho2z = rho3z = h.
+    """
+    if design is None:
+        return {S.rho3y: -S.rho1y - S.rho2y, S.rho1z: h, S.rho2z: h, S.rho3z: h}
+    component = _horizontal(design, component)
+    d = sp.expand(component.generators[0])
+    ys = [S.rho3y, S.rho2y, S.rho1y]
+    y = next(v for v in ys if d.has(v))
+    out = {y: sp.expand(sp.solve(d, y)[0])}
+    out.update({S.rho1z: h, S.rho2z: h, S.rho3z: h})
+    # the component's height equations must hold at equal heights
+    for e in component.generators[1:]:
+        if sp.expand(e.subs(out)) != 0:
+            raise ValueError(f"the component {component} is not one of equal heights")
+    return out
 
 
 @functools.lru_cache(maxsize=None)
-def _cardanic(design: Design):
+def _cardanic(design: Design, component: SelfMotionComponent):
     from .kinematics import constraint_equations
-    eqs = [sp.expand(e.subs(locus_values())) for e in constraint_equations(design)]
-    candidates = [
-        ("flipped", {S.q1: 0, S.q4: 0, S.q2: c_t, S.q3: s_t}),
-        ("upright", {S.q2: 0, S.q3: 0, S.q1: c_t, S.q4: s_t}),
-    ]
-    for name, orient in candidates:
-        e = [sp.expand(x.subs(orient)) for x in eqs]
-        sol = sp.solve(e[:3], [S.x, S.y, S.z], dict=True)
-        if len(sol) != 1:
-            continue
-        sol = {k: sp.expand(v) for k, v in sol[0].items()}
-        if all(_circle_reduce(x.subs(sol)) == 0 for x in e):
-            pose = {str(k): v for k, v in orient.items()}
-            pose.update({str(k): v for k, v in sol.items()})
-            return name, {k: pose[k] for k in (str(s) for s in S.pose)}
-    raise ValueError("no one-parameter family of horizontal platforms was found on the self-motion locus")
+    K = design.field
+    loc = locus_values(design, component)
+    eqs = [K.to_generator(sp.expand(e.subs(loc))) for e in constraint_equations(design)]
+    orient = ({S.q1: 0, S.q4: 0, S.q2: c_t, S.q3: s_t} if component.branch == "flipped"
+              else {S.q2: 0, S.q3: 0, S.q1: c_t, S.q4: s_t})
+    e = [sp.expand(x.subs(orient)) for x in eqs]
+    sol = sp.solve(e[:3], [S.x, S.y, S.z], dict=True)
+    if len(sol) != 1:
+        raise ArithmeticError(f"design {design.name!r}: the position along the family is not unique")
+    sol = {k: _field_normal(v, K) for k, v in sol[0].items()}
+    if not all(_circle_reduce(x.subs(sol), K) == 0 for x in e):
+        raise ArithmeticError(f"design {design.name!r}: the {component.branch} family does not satisfy the "
+                              "constraint equations")
+    pose = {str(k): v for k, v in orient.items()}
+    pose.update({str(k): K.from_generator(v) for k, v in sol.items()})
+    return component.branch, {k: pose[k] for k in (str(s) for s in S.pose)}
 
 
-def cardanic_family(design: Design) -> tuple:
-    """The self-motion as an explicit family of poses (paper, §2.2, the Cardanic motion; Figure 2).
+def cardanic_family(design: Design, component: SelfMotionComponent | None = None) -> tuple:
+    """The self-motion of horizontal platforms as an explicit family of poses (paper, §2.2; Figure 2).
 
-    On the locus rho1y + rho2y + rho3y = 0, rho1z = rho2z = rho3z = h, the
-    constraint equations are solved for the position with a horizontal
-    orientation of the form q = (0, c_t, s_t, 0) (flipped platform; tried first) or
-    (c_t, 0, 0, s_t) (upright), where c_t = cos t, s_t = sin t.  The family is kept
+    On a real self-motion component of flipped (or upright) platforms (by default the first
+    one of :func:`ppps.self_motion_conditions`), written with :func:`locus_values` (one
+    rho_iy eliminated by the concurrency condition, all heights h), the constraint
+    equations are solved for the position with the orientation q = (0, c_t, s_t, 0)
+    (flipped) or (c_t, 0, 0, s_t) (upright), c_t = cos t, s_t = sin t.  The family is kept
     only if all six equations then hold identically modulo c_t^2 + s_t^2 = 1.
 
     Returns
     -------
     (str, dict)
-        ``"flipped"`` or ``"upright"``, and the pose {x, y, z, q1..q4} as
-        expressions in c_t, s_t, rho1y, rho2y and h.
+        ``"flipped"`` or ``"upright"``, and the pose {x, y, z, q1..q4} as expressions in
+        c_t, s_t, the remaining rho_iy and h.
+
+    Raises
+    ------
+    ValueError
+        If the design has no self-motion component of horizontal platforms.
 
     Examples
     --------
@@ -684,21 +691,22 @@ def cardanic_family(design: Design) -> tuple:
     >>> kind, pose["q1"], pose["q2"], pose["z"]
     ('flipped', 0, c_t, h)
     """
-    if not isinstance(design, Design):
-        raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
-    kind, pose = _cardanic(design)
+    require_design(design)
+    kind, pose = _cardanic(design, _horizontal(design, component))
     return kind, dict(pose)
 
 
-def family_residuals(design: Design) -> list:
+def family_residuals(design: Design, component: SelfMotionComponent | None = None) -> list:
     """The six constraint equations on the family, reduced modulo c_t^2 + s_t^2 - 1 (all zero)."""
     from .kinematics import constraint_equations
-    _, pose = cardanic_family(design)
+    component = _horizontal(design, component)
+    _, pose = cardanic_family(design, component)
     subs = {S.by_name(k): v for k, v in pose.items()}
-    return [_circle_reduce(e.subs(locus_values()).subs(subs)) for e in constraint_equations(design)]
+    loc = locus_values(design, component)
+    return [_circle_reduce(e.subs(loc).subs(subs), design.field) for e in constraint_equations(design)]
 
 
-def cardanic_geometry(design: Design) -> dict:
+def cardanic_geometry(design: Design, component: SelfMotionComponent | None = None) -> dict:
     """The Cardanic motion's geometry, derived from :func:`cardanic_family`.
 
     Returns
@@ -718,34 +726,45 @@ def cardanic_geometry(design: Design) -> dict:
         ``circumradius2``: the squared circumradius of the platform, edge^2 / 3.
     """
     from .geometry import leg_frame, platform_points, rotation_matrix, vertices
-    kind, pose = cardanic_family(design)
+    K = design.field
+    component = _horizontal(design, component)
+    kind, pose = cardanic_family(design, component)
     subs = {S.by_name(k): v for k, v in pose.items()}
-    loc = locus_values()
-    C = [sp.Matrix([sp.expand(c.subs(subs)) for c in p]) for p in vertices(design)]
+    loc = locus_values(design, component)
+
+    def red(e):
+        return _circle_reduce(e, K)
+    C = [sp.Matrix([K.from_generator(K.to_generator(c.subs(subs))) for c in p]) for p in vertices(design)]
     u = [leg_frame(design, i)[:, 0] for i in (1, 2, 3)]
     n = [leg_frame(design, i)[:, 1] for i in (1, 2, 3)]
-    rho_y = [S.rho1y, S.rho2y, loc[S.rho3y]]
+    rho_y = [loc.get(v, v) for v in (S.rho1y, S.rho2y, S.rho3y)]
+    # two legs whose passive axes are not parallel
+    j, k = next((a, b) for a, b in ((0, 1), (0, 2), (1, 2))
+                if K.reduce(K.to_generator(n[a][0] * n[b][1] - n[a][1] * n[b][0])) != 0)
     O = sp.Matrix(sp.symbols("O_x O_y"))
-    sol = sp.solve([n[0][0] * O[0] + n[0][1] * O[1] - rho_y[0], n[1][0] * O[0] + n[1][1] * O[1] - rho_y[1]],
+    tg = K.to_generator
+    sol = sp.solve([tg(n[j][0] * O[0] + n[j][1] * O[1] - rho_y[j]), tg(n[k][0] * O[0] + n[k][1] * O[1] - rho_y[k])],
                    list(O), dict=True)[0]
-    O = sp.Matrix([sp.expand(sol[O[0]]), sp.expand(sol[O[1]]), h])
+    O = sp.Matrix([red(_field_normal(sol[O[0]], K)), red(_field_normal(sol[O[1]], K)), h])
     Vbar = sum(platform_points(design), sp.zeros(3, 1)) / 3
     R = rotation_matrix([subs[q] for q in S.quaternion])
     P = sp.Matrix([subs[S.x], subs[S.y], subs[S.z]])
-    G = (R * Vbar + P).applyfunc(sp.expand)
-    # instantaneous centre: (I - C_i) . u_i = 0 for legs 1 and 2 (in the plane z = h)
+    G = (R * Vbar + P).applyfunc(red)
+    # instantaneous centre: (I - C_i) . u_i = 0 for two legs with non-parallel axes (in the plane z = h)
     Ix, Iy = sp.symbols("I_x I_y")
-    eqI = [(sp.Matrix([Ix, Iy, h]) - C[i]).dot(u[i]) for i in (0, 1)]
+    eqI = [tg((sp.Matrix([Ix, Iy, h]) - C[i]).dot(u[i])) for i in (j, k)]
     solI = sp.solve(eqI, [Ix, Iy], dict=True)[0]
-    I = sp.Matrix([_circle_reduce(solI[Ix]), _circle_reduce(solI[Iy]), h])
-    Im = (R.T * (I - P)).applyfunc(_circle_reduce)
+    I = sp.Matrix([red(_field_normal(solI[Ix], K)), red(_field_normal(solI[Iy], K)), h])
+    Im = (R.T * (I - P)).applyfunc(red)
+    other = ({0, 1, 2} - {j, k}).pop()
+
     def d2(a, b):
-        return _circle_reduce(sum(((a[k] - b[k]) ** 2 for k in range(3)), sp.Integer(0)))
+        return red(sum(((a[i] - b[i]) ** 2 for i in range(3)), sp.Integer(0)))
     return {
         "kind": kind, "common_point": O, "centre": G, "centre_radius2": d2(G, O),
-        "vertices": C, "axis_offsets": [_circle_reduce(n[i].dot(C[i] - O)) for i in range(3)],
-        "third_normal_check": _circle_reduce((I - C[2]).dot(u[2])),
-        "passive": [_circle_reduce(u[i].dot(C[i])) for i in range(3)],
+        "vertices": C, "axis_offsets": [red(n[i].dot(C[i] - O)) for i in range(3)],
+        "third_normal_check": red((I - C[other]).dot(u[other])),
+        "passive": [red(u[i].dot(C[i])) for i in range(3)],
         "instant_centre": I, "fixed_centrode_radius2": d2(I, O),
         "instant_centre_moving": Im, "moving_centrode_radius2": d2(Im, Vbar),
         "circumradius2": sp.nsimplify(design.edge**2 / 3),
@@ -753,7 +772,7 @@ def cardanic_geometry(design: Design) -> dict:
 
 
 # ---------------------------------------------------------------------------
-# The Cardanic family, numerically (drawings and numeric checks)
+# The motion of any self-motion family, numerically (drawings and numeric checks)
 # ---------------------------------------------------------------------------
 def _family_of(design, actuated):
     from .dkm import direct_kinematics
@@ -772,61 +791,82 @@ def _common_point(design, actuated):
     return nd["Npinv"] @ ry, nd
 
 
-def cardanic_numeric(design: Design, actuated: dict, phis) -> dict:
-    """Numeric Cardanic quantities along the self-motion at actuated values on the locus.
+def fit_circle(points):
+    """Least-squares circle through 2-D points: (centre (2,), radius, largest |distance - radius|)."""
+    import numpy as np
+    p = np.asarray(points, float)
+    A = np.column_stack([2 * p[:, 0], 2 * p[:, 1], np.ones(len(p))])
+    b = np.sum(p**2, axis=1)
+    (cx, cy, c0), *_ = np.linalg.lstsq(A, b, rcond=None)
+    centre = np.array([cx, cy])
+    radius = float(np.sqrt(max(c0 + cx**2 + cy**2, 0.0)))
+    return centre, radius, float(np.max(np.abs(np.linalg.norm(p - centre, axis=1) - radius)))
 
-    For each angle phi of the family (:class:`ppps.dkm.SelfMotionFamily`): the
-    vertices, the centroid G, the instantaneous centre I (from finite
-    differences of the family: the point of the moving plane with zero
-    velocity) and I in the moving frame.  Used to confirm numerically what
-    :func:`cardanic_geometry` proves symbolically.
+
+def cardanic_numeric(design: Design, actuated: dict, phis) -> dict:
+    """The planar motion of a self-motion family, numerically, at actuated values on a component.
+
+    The horizontal projection of the platform along a family R = Rz(phi) R0 is a planar
+    rigid motion.  For each angle phi (:class:`ppps.dkm.SelfMotionFamily`): the vertices,
+    the instantaneous centre I (from finite differences of the family: the point of the
+    moving plane with zero velocity) and I in the moving plane's coordinates
+    Rz(-phi) (I - P).  Circles are fitted to both centrodes; the motion is Cardanic when
+    the fixed centrode is a circle of radius 2 r about the common point O of the passive
+    axes and the moving centrode a circle of radius r.
 
     Returns
     -------
-    dict of NumPy arrays
-        ``O`` (2,), ``G`` (n, 2), ``C`` (n, 3, 3), ``I`` (n, 2), ``I_moving`` (n, 3), ``axis_offsets`` (n, 3),
-        ``poses`` (list), ``circumradius`` (float).
+    dict
+        ``O`` (2,), ``C`` (n, 3, 3), ``I`` (n, 2), ``I_moving`` (n, 2), ``axis_offsets`` (n, 3),
+        ``poses`` (list), ``fixed_fit`` and ``moving_fit`` (centre, radius, largest residual),
+        ``circumradius`` (r, the moving centrode's radius), ``Vbar`` (its centre in the moving
+        plane), ``G`` (n, 2) (its centre in the world: the centre of the rolling circle).
     """
     import numpy as np
     from .geometry import rotation_matrix
     fam = _family_of(design, actuated)
     O, nd = _common_point(design, actuated)
     V = nd["V"]
-    Vbar = V.mean(axis=0)
-    out = {"O": O, "G": [], "C": [], "I": [], "I_moving": [], "axis_offsets": [], "poses": []}
+    out = {"O": O, "C": [], "I": [], "I_moving": [], "axis_offsets": [], "poses": [], "P": [], "phi": []}
     step = 1e-6
+
+    def frame(pose):
+        R = rotation_matrix([pose[k] for k in ("q1", "q2", "q3", "q4")])
+        return R, np.array([pose["x"], pose["y"], pose["z"]])
     for phi in phis:
         pose = fam.pose(phi)
-        R = rotation_matrix([pose[k] for k in ("q1", "q2", "q3", "q4")])
-        P = np.array([pose["x"], pose["y"], pose["z"]])
+        R, P = frame(pose)
         C = (R @ V.T).T + P
-        # velocity field of the planar motion: v(X) = omega J (X - G) + vG
-        pa, pb = fam.pose(phi + step), fam.pose(phi - step)
-        Ra = rotation_matrix([pa[k] for k in ("q1", "q2", "q3", "q4")])
-        Rb = rotation_matrix([pb[k] for k in ("q1", "q2", "q3", "q4")])
-        Ga = Ra @ Vbar + np.array([pa["x"], pa["y"], pa["z"]])
-        Gb = Rb @ Vbar + np.array([pb["x"], pb["y"], pb["z"]])
-        vG = (Ga - Gb)[:2] / (2 * step)
-        W = (Ra - Rb) @ R.T / (2 * step)
-        omega = W[1, 0]
-        G = R @ Vbar + P
-        I = G[:2] + np.array([-vG[1], vG[0]]) / omega
-        out["G"].append(G[:2])
-        out["C"].append(C)
+        # planar velocity field: v(X) = omega J (X - P) + vP
+        (Ra, Pa), (Rb, Pb) = frame(fam.pose(phi + step)), frame(fam.pose(phi - step))
+        vP = (Pa - Pb)[:2] / (2 * step)
+        omega = ((Ra - Rb) @ R.T / (2 * step))[1, 0]
+        I = P[:2] + np.array([-vP[1], vP[0]]) / omega
+        c, s = np.cos(phi), np.sin(phi)
         out["I"].append(I)
-        out["I_moving"].append(R.T @ (np.array([I[0], I[1], P[2]]) - P))
+        out["I_moving"].append(np.array([[c, s], [-s, c]]) @ (I - P[:2]))
+        out["C"].append(C)
+        out["P"].append(P[:2])
+        out["phi"].append(phi)
         out["axis_offsets"].append([nd["n"][i] @ (C[i, :2] - O) for i in range(3)])
         out["poses"].append(pose)
-    out = {k: (np.array(v) if k != "poses" and k != "O" else v) for k, v in out.items()}
-    out["circumradius"] = float(design.edge) / 3**0.5
+    out = {k: (np.array(v) if k not in ("poses", "O") else v) for k, v in out.items()}
+    out["fixed_fit"] = fit_circle(out["I"])
+    out["moving_fit"] = fit_circle(out["I_moving"])
+    Vbar, r, _ = out["moving_fit"]
+    out["circumradius"] = r
     out["Vbar"] = Vbar
+    rot = np.stack([np.stack([np.cos(out["phi"]), -np.sin(out["phi"])], -1),
+                    np.stack([np.sin(out["phi"]), np.cos(out["phi"])], -1)], -2)
+    out["G"] = np.einsum("nij,j->ni", rot, Vbar) + out["P"]
     return out
 
 
 def cardanic_drawing(design: Design, actuated: dict, n: int = 8, phase: float = 0.0) -> dict:
-    """Data for Figure 2 and its animation: n postures, the passive axes and the circles.
+    """Data for the posture figure and its animation: n postures, the passive axes and the circles.
 
     The postures are at phi = phase + 2 pi k / n along the family (phi: rotation about z).
+    The circles are those of :func:`cardanic_numeric` (computed from a finer sample).
 
     Returns
     -------
@@ -837,14 +877,18 @@ def cardanic_drawing(design: Design, actuated: dict, n: int = 8, phase: float = 
     import numpy as np
     if not isinstance(n, int) or n < 1:
         raise ValueError(f"n must be a positive integer, got {n!r}")
-    phis = phase + 2 * np.pi * np.arange(n) / n
+    phis = phase + 2 * np.pi * np.arange(max(n, 12)) / max(n, 12)
     num = cardanic_numeric(design, actuated, phis)
+    shown = cardanic_numeric(design, actuated, phase + 2 * np.pi * np.arange(n) / n)
     O, nd = _common_point(design, actuated)
     u = np.stack([np.cos(nd["theta"]), np.sin(nd["theta"])], axis=1)
     rc = num["circumradius"]
     fixed = {"centre path": (O, rc), "fixed centrode": (O, 2 * rc)}
-    per_frame = [dict(fixed, **{"rolling circle": (num["G"][j], rc)}) for j in range(n)]
-    return {"poses": num["poses"], "axes_lines": [(O, u[i]) for i in range(3)],
+    G = np.einsum("nij,j->ni", np.stack([np.stack([np.cos(shown["phi"]), -np.sin(shown["phi"])], -1),
+                                        np.stack([np.sin(shown["phi"]), np.cos(shown["phi"])], -1)], -2),
+                  num["Vbar"]) + shown["P"]
+    per_frame = [dict(fixed, **{"rolling circle": (G[j], rc)}) for j in range(n)]
+    return {"poses": shown["poses"], "axes_lines": [(O, u[i]) for i in range(3)],
             "circles": per_frame[0], "circles_per_frame": per_frame, "numeric": num}
 
 
@@ -853,13 +897,14 @@ def axes_concurrency_condition(design: Design):
 
     In the plane, the passive axis of leg i is the line n_i . p = rho_iy (n_i the
     leg frame's y axis).  With lambda = (n2 x n3, n3 x n1, n1 x n2), sum lambda_i n_i = 0,
-    so the three lines have a common point exactly when sum lambda_i rho_iy = 0.
+    so the three lines have a common point exactly when sum lambda_i rho_iy = 0
+    (when two axes are parallel, this says that they coincide).
 
     Returns
     -------
     (list, sympy.Expr, list)
-        lambda, the concurrency condition (an expression equal to zero), and the
-        angles between the axes in degrees (modulo 180).
+        lambda (exact, in the design's field), the concurrency condition (an expression
+        equal to zero), and the angles between the axes in degrees (modulo 180).
 
     Examples
     --------
@@ -867,29 +912,64 @@ def axes_concurrency_condition(design: Design):
     >>> axes_concurrency_condition(paper_design())[1]
     sqrt(3)*rho1y/2 + sqrt(3)*rho2y/2 + sqrt(3)*rho3y/2
     """
-    from .geometry import leg_frame
-    if not isinstance(design, Design):
-        raise TypeError(f"design must be a ppps.Design, got {type(design).__name__}")
-    n = [leg_frame(design, i)[:2, 1] for i in (1, 2, 3)]
-    lam = [sp.nsimplify(sp.Matrix.hstack(n[j], n[k]).det()) for j, k in ((1, 2), (2, 0), (0, 1))]
+    require_design(design)
+    lam = list(planar_invariants(design).lam)
     condition = sp.expand(sum(l * S.rho[i + 1]["y"] for i, l in enumerate(lam)))
     a = design.leg_angles_deg
-    angles = sorted({sp.nsimplify((a[i] - a[j]) % 180) for i, j in ((0, 1), (1, 2), (0, 2))})
+    angles = sorted({sp.nsimplify(sp.Rational(a[i]) - sp.Rational(a[j])) % 180 for i, j in ((0, 1), (1, 2), (0, 2))})
     return lam, condition, angles
 
 
-def dropped_condition_polynomials(design: Design) -> list:
-    """For each self-motion condition: the DKM polynomial on the set where only the other two hold.
+def _solve_linear(eqs, design):
+    """Solve equations linear in the actuated joints for their last-listed unknowns."""
+    unknowns = []
+    for e in eqs:
+        cand = [v for v in (S.rho3y, S.rho2y, S.rho1y, S.rho3z, S.rho2z, S.rho1z)
+                if sp.expand(e).has(v) and v not in unknowns]
+        unknowns.append(cand[0])
+    # linsolve, not solve: the joints are real symbols, and a component without real points has
+    # complex constants
+    sol = list(sp.linsolve([sp.expand(e) for e in eqs], unknowns))
+    if len(sol) != 1 or any(v.has(*unknowns) for v in sol[0]):
+        raise ArithmeticError(f"design {design.name!r}: could not solve {eqs} for {unknowns}")
+    out = {}
+    for k, v in zip(unknowns, sol[0]):
+        re, im = sp.expand(v).as_independent(sp.I, as_Add=True) if v.has(sp.I) else (v, 0)
+        out[k] = _field_normal(re, design.field) + (sp.I * _field_normal(sp.expand(im / sp.I), design.field)
+                                                    if im != 0 else 0)
+    return out
 
-    Each entry is (dropped condition, substitution used, coefficients of the restricted polynomial).
-    A condition is needed when its restricted polynomial is not identically zero.
-    """
-    conds = self_motion_conditions(design)
-    coeffs = dkm_polynomial(design).all_coeffs()
+
+def restricted_polynomial(design: Design, equations) -> list:
+    """The DKM polynomial's coefficients on the set cut out by ``equations`` (linear in the actuated
+    joints, coefficients in the design's field), reduced in the field: all zero exactly when the
+    polynomial vanishes identically there."""
+    K = design.field
+    sol = _solve_linear([K.to_generator(e) for e in equations], design)
     out = []
-    for k, cond in enumerate(conds):
-        kept = [c for j, c in enumerate(conds) if j != k]
-        unknowns = [next(s for s in sorted(c.free_symbols, key=str, reverse=True)) for c in kept]
-        sol = sp.solve(kept, unknowns, dict=True)[0]
-        out.append((cond, sol, [sp.expand(c.subs(sol)) for c in coeffs]))
+    for c in dkm_polynomial(design).all_coeffs():
+        e = sp.expand(K.to_generator(c).subs(sol))
+        re, im = e.as_independent(sp.I, as_Add=True) if e.has(sp.I) else (e, 0)
+        out.append(K.reduce(re) + (sp.I * K.reduce(sp.expand(im / sp.I)) if im != 0 else 0))
+    return out
+
+
+def dropped_condition_polynomials(design: Design, component: SelfMotionComponent | None = None) -> list:
+    """For each generator of an exact component: the DKM polynomial where only the others hold.
+
+    Each entry is (dropped generator, substitution used, coefficients of the restricted
+    polynomial).  A generator is needed when its restricted polynomial is not identically zero.
+    The component defaults to the first one of :func:`ppps.self_motion_conditions`; it must
+    have no named constants.
+    """
+    component = self_motion_conditions(design)[0] if component is None else component
+    if component.constants:
+        raise ValueError("the component's generators use named square roots outside the field")
+    gens = list(component.generators)
+    out = []
+    for k, cond in enumerate(gens):
+        kept = [c for j, c in enumerate(gens) if j != k]
+        sol = _solve_linear([design.field.to_generator(c) for c in kept], design)
+        out.append((cond, {a: design.field.from_generator(b) for a, b in sol.items()},
+                    restricted_polynomial(design, kept)))
     return out

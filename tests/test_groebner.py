@@ -7,6 +7,7 @@ import sympy as sp
 
 import ppps
 from ppps import groebner as gb
+from ppps import orientations as so
 from ppps import paper
 from ppps import symbols as S
 from ppps.algebra import unit_norm
@@ -17,12 +18,12 @@ R = sp.Rational
 
 @pytest.fixture(scope="module")
 def orientations():
-    return gb.self_motion_orientations(DESIGN)
+    return so.self_motion_orientations(DESIGN)
 
 
 @pytest.fixture(scope="module")
 def elimination():
-    return gb.self_motion_elimination(DESIGN)
+    return so.self_motion_elimination(DESIGN)
 
 
 def _random_pose_on_circle(rng):
@@ -41,7 +42,7 @@ def test_basis_is_in_q2_q3_q4_lex(orientations):
 
 def test_basis_elements_lie_in_the_full_ideal(orientations):
     """Each element is a combination of the system's polynomials (division by the full lex basis)."""
-    full = gb.groebner_timed(gb.self_motion_system(DESIGN), gb.ELIMINATION_ORDER)
+    full = gb.groebner_timed(so.self_motion_system(DESIGN), gb.ELIMINATION_ORDER)
     for e in orientations.exprs:
         assert gb.vanishes_on(e, full.exprs, gb.ELIMINATION_ORDER)
 
@@ -49,7 +50,7 @@ def test_basis_elements_lie_in_the_full_ideal(orientations):
 def test_basis_vanishes_at_poses_satisfying_the_conditions(orientations):
     """Numerically: at random poses with q on the circle, the joints meet the conditions and the basis vanishes."""
     rng = np.random.default_rng(5)
-    conditions = ppps.self_motion_conditions(DESIGN)
+    conditions = ppps.self_motion_conditions(DESIGN)[0].generators
     for _ in range(20):
         pose = _random_pose_on_circle(rng)
         joints = ppps.inverse_kinematics(DESIGN, pose)
@@ -66,11 +67,11 @@ def test_generic_orientation_violates_the_conditions():
     pose = dict(x=0.1, y=0.2, z=0.3, q1=abs(q[0]), q2=q[1], q3=q[2], q4=q[3])
     joints = ppps.inverse_kinematics(DESIGN, pose)
     subs = {S.by_name(k): v for k, v in joints.items()}
-    assert max(abs(float(c.subs(subs))) for c in ppps.self_motion_conditions(DESIGN)) > 1e-3
+    assert max(abs(float(c.subs(subs))) for c in ppps.self_motion_conditions(DESIGN)[0].generators) > 1e-3
 
 
 def test_conditions_on_pose_are_position_free():
-    conds = gb.self_motion_conditions_on_pose(DESIGN)
+    conds = so.self_motion_conditions_on_pose(DESIGN)
     assert all(not (c.free_symbols & {S.x, S.y, S.z}) for c in conds)
     expected = [S.q1 * S.q4, S.q1 * S.q3 - S.q2 * S.q4, S.q1 * S.q2 + S.q3 * S.q4]
     cmp = gb.compare_ideals(conds, expected, S.quaternion)
@@ -107,7 +108,7 @@ def test_lift_certificate_finds_what_division_misses():
 
 # --- the unit norm --------------------------------------------------------------------
 def test_without_unit_norm_the_locus_is_a_plane_and_a_line():
-    no_norm = gb.self_motion_elimination(DESIGN, with_unit_norm=False)
+    no_norm = so.self_motion_elimination(DESIGN, with_unit_norm=False)
     pieces = gb.components(no_norm.exprs, gb.KEPT)
     assert sorted(p.dimension for p in pieces) == [1, 2]
     # the circle's polynomial is not in the ideal without the unit norm
@@ -184,14 +185,14 @@ def _in_s(basis):
 
 @pytest.mark.parametrize("with_norm", [True, False])
 def test_flint_agrees_with_sympy_on_the_elimination(with_norm):
-    sym = gb.self_motion_elimination(DESIGN, with_unit_norm=with_norm, engine="sympy")
-    fl = gb.self_motion_elimination(DESIGN, with_unit_norm=with_norm, engine="flint")
+    sym = so.self_motion_elimination(DESIGN, with_unit_norm=with_norm, engine="sympy")
+    fl = so.self_motion_elimination(DESIGN, with_unit_norm=with_norm, engine="flint")
     assert fl.engine == "flint" and gb.SQRT3 in fl.gens
     assert fl.key() == _in_s(sym)
 
 
 def test_flint_agrees_with_sympy_on_the_full_basis():
-    polys = gb.self_motion_system(DESIGN)
+    polys = so.self_motion_system(DESIGN)
     sym = gb.groebner_timed(polys, gb.ELIMINATION_ORDER, engine="sympy")
     fl = gb.groebner_timed(polys, gb.ELIMINATION_ORDER, engine="flint")
     assert fl.key() == _in_s(sym)
@@ -206,8 +207,8 @@ def test_flint_agrees_on_a_fibre():
 @pytest.mark.skipif(shutil.which("Singular") is None, reason="Singular is not installed")
 @pytest.mark.parametrize("with_norm", [True, False])
 def test_singular_agrees_with_sympy(with_norm):
-    sym = gb.self_motion_elimination(DESIGN, with_unit_norm=with_norm, engine="sympy")
-    sing = gb.self_motion_elimination(DESIGN, with_unit_norm=with_norm, engine="singular")
+    sym = so.self_motion_elimination(DESIGN, with_unit_norm=with_norm, engine="sympy")
+    sing = so.self_motion_elimination(DESIGN, with_unit_norm=with_norm, engine="singular")
     assert sing.key() == _in_s(sym)
 
 
@@ -229,7 +230,7 @@ def test_validation():
     with pytest.raises(ValueError):
         gb.groebner_timed([sp.sin(a)], [a, b])
     with pytest.raises(TypeError):
-        gb.self_motion_orientations("paper")
+        so.self_motion_orientations("paper")
     with pytest.raises(ValueError):
         gb.fibre(DESIGN, dict(x=0, y=0, z=0, q1=1, q2=1, q3=0, q4=0))
     with pytest.raises(ValueError):

@@ -17,7 +17,9 @@ def on_locus(rng):
 
 
 def test_conditions_span_the_printed_ones():
-    derived = ppps.self_motion_conditions(DESIGN)
+    (component,) = ppps.self_motion_conditions(DESIGN)
+    assert component.real and component.branch == "flipped" and component.dimension == 3
+    derived = list(component.generators)
     printed = paper.printed_self_motion_conditions()
     G = sp.groebner(derived, *S.actuated, order="grevlex")
     H = sp.groebner(printed, *S.actuated, order="grevlex")
@@ -25,12 +27,14 @@ def test_conditions_span_the_printed_ones():
 
 
 def test_conditions_for_a_bigger_platform():
-    assert ppps.self_motion_conditions(ppps.Design(edge=2)) == ppps.self_motion_conditions(DESIGN)
+    assert ([c.generators for c in ppps.self_motion_conditions(ppps.Design(edge=2))]
+            == [c.generators for c in ppps.self_motion_conditions(DESIGN)])
 
 
 def test_polynomial_vanishes_identically_on_locus():
     coeffs = ppps.dkm_polynomial(DESIGN).all_coeffs()
-    subs = sm.locus_values()
+    (component,) = ppps.self_motion_conditions(DESIGN)
+    subs = sp.solve(list(component.generators), [S.rho3y, S.rho1z, S.rho2z], dict=True)[0]
     assert all(sp.expand(c.subs(subs)) == 0 for c in coeffs)
 
 
