@@ -1,0 +1,66 @@
+"""Every chapter executed through papermill for four designs other than the paper's.
+
+The designs: the U-shaped layout (0, 90, -90), a layout whose angles are not multiples of
+15 degrees (0, 100, -130), the Delta rotated by 15 degrees (15, 135, -105) and a T-like layout
+(0, 90, 180) with edge 1.5.  Each run must finish; its own checks are the notebook's asserts.
+The notebooks are executed two at a time, each in its own process, into a temporary folder.
+"""
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from ppps.book import ROOT
+
+CHAPTERS = ["01-geometry", "02-direct-kinematics", "03-parallel-singularities", "04-self-motion-orientations"]
+DESIGNS = {
+    "u-shaped": {"leg_angles_deg": [0, 90, -90]},
+    "not-15": {"leg_angles_deg": [0, 100, -130]},
+    "rotated-delta": {"leg_angles_deg": [15, 135, -105]},
+    "t-like-edge15": {"leg_angles_deg": [0, 90, 180], "edge": 1.5},
+}
+
+
+def _command(template: Path, out: Path, params: dict) -> list:
+    cmd = [sys.executable, "-m", "papermill", str(template), str(out), "-k", "python3", "--cwd", str(ROOT / "book"),
+           "--no-progress-bar"]
+    for k, v in params.items():
+        cmd += ["-y", json.dumps({k: v})]
+    return cmd
+
+
+@pytest.fixture(scope="module")
+def executed(tmp_path_factory):
+    """Run all chapter x design combinations, two processes at a time; map (chapter, design) -> result."""
+    out_dir = tmp_path_factory.mktemp("designs")
+    jobs = [(c, d) for d in DESIGNS for c in CHAPTERS]
+    results, running = {}, []
+    env = dict(os.environ, PYTHONPATH=str(ROOT), MPLBACKEND="module://matplotlib_inline.backend_inline")
+    while jobs or running:
+        while jobs and len(running) < 2:
+            chapter, design = jobs.pop(0)
+            out = out_dir / f"{chapter}--{design}.ipynb"
+            env_run = dict(env, PPPS_RECORD_FILE=str(out_dir / f"{chapter}--{design}.records.json"))
+            proc = subprocess.Popen(_command(ROOT / "notebooks" / f"{chapter}.ipynb", out,
+                                             dict(DESIGNS[design], design_name=design)),
+                                    env=env_run, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+            running.append((chapter, design, proc, time.perf_counter()))
+        time.sleep(0.5)
+        for item in list(running):
+            chapter, design, proc, start = item
+            if proc.poll() is not None:
+                output = proc.stdout.read()
+                results[(chapter, design)] = (proc.returncode, output[-3000:], time.perf_counter() - start)
+                running.remove(item)
+    return results
+
+
+@pytest.mark.parametrize("design", list(DESIGNS))
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_chapter_runs_for_design(executed, chapter, design):
+    code, output, seconds = executed[(chapter, design)]
+    assert code == 0, f"{chapter} for {design} ({DESIGNS[design]}) failed after {seconds:.0f} s:\n{output}"
