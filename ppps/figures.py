@@ -172,11 +172,16 @@ def robot_figure(design: Design, pose, *, title=None, elev=24, azim=-72):
 # ---------------------------------------------------------------------------
 # Chapter 02: direct kinematics and the Cardanic self-motion
 # ---------------------------------------------------------------------------
+def _float_vector(design: Design, v):
+    """A design vector (exact, possibly in the field generator gamma_N) as floats."""
+    return np.array([float(design.field.numeric(c)) for c in v], dtype=float)
+
+
 def _triangle(design: Design, pose):
     p = validate_pose(pose)
     R = rotation_matrix((p["q1"], p["q2"], p["q3"], p["q4"]))
     P = np.array([p["x"], p["y"], p["z"]])
-    return np.array([R @ _np(V) + P for V in platform_points(design)])
+    return np.array([R @ _float_vector(design, V) + P for V in platform_points(design)])
 
 
 def _circle_xy(centre, radius, n=200):
@@ -219,7 +224,7 @@ def _plan_view(ax, design, poses, axes_lines, circles, highlight=None, extra=Non
 
 
 def cardanic_figure(design: Design, poses, axes_lines, circles, *, home=None, elev=30, azim=-60):
-    """Figure 2 regenerated: postures of the Cardanic self-motion, plan view and 3-D.
+    """Postures along a self-motion (Figure 2 for the paper's design), plan view and 3-D.
 
     Parameters
     ----------
@@ -228,33 +233,43 @@ def cardanic_figure(design: Design, poses, axes_lines, circles, *, home=None, el
     circles : dict name -> (centre (2,), radius): e.g. "centre path", "fixed centrode", "rolling circle"
     home : pose dict, optional; drawn dashed in the plan view for comparison
     """
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
     fig = plt.figure(figsize=(7.0, 10.0))
     gs = fig.add_gridspec(2, 1, height_ratios=[1.35, 1.0], hspace=0.42)
     ax = fig.add_subplot(gs[0])
+    reach = 1.6 * max(1.0, float(design.edge))
     _plan_view(ax, design, poses, [(np.asarray(p, float), np.asarray(d, float)) for p, d in axes_lines],
-               circles, extra=home)
+               circles, extra=home, reach=reach)
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2, frameon=False)
     ax.set_title("plan view")
     ax3 = fig.add_subplot(gs[1], projection="3d")
-    A = np.array([_np(a) for a in base_points(design)])
+    A = np.array([_float_vector(design, a) for a in base_points(design)])
     ax3.plot(*np.vstack([A, A[:1]]).T, color=COLORS["base"], lw=1.0, ls=":")
     ax3.scatter(*A.T, s=30, marker="^", color=COLORS["base"], depthshade=False)
+    z0 = float(validate_pose(poses[0])["z"]) if poses else 0.0
     for point, direction in axes_lines:
         point, direction = np.asarray(point, float), np.asarray(direction, float)
-        seg = np.array([point - 1.6 * direction, point + 1.6 * direction])
-        ax3.plot(*seg.T, color=COLORS["passive"], lw=1.2, ls="--")
-    for j, pose in enumerate(poses):
-        draw_platform(ax3, design, pose, labels=False, alpha=0.35, linewidth=1.2)
+        seg = np.array([point - reach * direction, point + reach * direction])
+        ax3.plot(seg[:, 0], seg[:, 1], np.full(2, z0), color=COLORS["passive"], lw=1.2, ls="--")
+    zs = [0.0]
+    for pose in poses:
+        C = _triangle(design, pose)
+        zs += list(C[:, 2])
+        ax3.add_collection3d(Poly3DCollection([C], facecolor=COLORS["platform_face"], edgecolor=COLORS["platform"],
+                                              linewidth=1.2, alpha=0.35))
+        ax3.scatter(*C.T, s=28, color=COLORS["platform"], depthshade=False, zorder=6)
     for name, (centre, radius) in circles.items():
         xs, ys = _circle_xy(centre, radius)
-        z0 = float(validate_pose(poses[0])["z"])
         ax3.plot(xs, ys, np.full_like(xs, z0), lw=1.0,
                  color={"centre path": COLORS["accent"], "rolling circle": COLORS["actuated"]}.get(name, COLORS["base"]))
-    r = float(design.base_radius) * 1.05
+    r = max(float(design.base_radius), float(np.max(np.abs(A[:, :2])))) * 1.05
     ax3.set_xlim(-r, r)
     ax3.set_ylim(-r, r)
-    ax3.set_zlim(-0.5, 0.5)
-    ax3.set_zticks([-0.5, 0, 0.5])
+    zlo, zhi = min(zs) - 0.2, max(zs) + 0.2
+    zhalf = max(0.5, (zhi - zlo) / 2)
+    zmid = (zhi + zlo) / 2
+    ax3.set_zlim(zmid - zhalf, zmid + zhalf)
+    ax3.set_zticks(np.round([zmid - zhalf, zmid, zmid + zhalf], 2))
     ax3.set_box_aspect((1, 1, 0.3))
     ax3.set_xlabel("$x$")
     ax3.set_ylabel("$y$")
