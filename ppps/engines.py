@@ -8,8 +8,9 @@ be compared (tests) and timed against each other (:mod:`ppps.bench`):
 - det A of the parallel Jacobian (paper, Eq. (21));
 - the Groebner bases of the self-motion chapter (in :mod:`ppps.groebner`).
 
-sqrt(3) enters as the variable ``s`` (:data:`ppps.algebra.SQRT3`), reduced
-modulo ``s**2 - 3``.
+The design's numbers enter as the generator gamma_N of its field (sqrt(3) as the
+variable ``s`` when no field is given), reduced modulo the minimal polynomial
+(:mod:`ppps.numberfield`).
 """
 from __future__ import annotations
 
@@ -29,29 +30,40 @@ def _context(gens):
     return flint.fmpq_mpoly_ctx.get(tuple(str(g) for g in gens), "lex")
 
 
-def to_flint(expr, gens, ctx=None):
-    """A SymPy polynomial (sqrt(3) allowed) as an ``fmpq_mpoly`` in ``gens`` (``s`` first)."""
+def to_flint(expr, gens, ctx=None, field=None):
+    """A SymPy polynomial as an ``fmpq_mpoly`` in ``gens``.
+
+    With ``field`` (a :class:`ppps.numberfield.DesignField`) its radicals are written in the
+    field's generator, which must be among ``gens``; without it sqrt(3) becomes ``s``.
+    """
     import flint
 
     ctx = ctx or _context(gens)
-    e = sqrt3_as_symbol(sp.sympify(expr))
+    e = field.to_generator(sp.sympify(expr)) if field is not None else sqrt3_as_symbol(sp.sympify(expr))
     poly = sp.Poly(e, *gens)
     return ctx.from_dict({m: flint.fmpq(int(c.p), int(c.q)) for m, c in poly.terms()}) if not poly.is_zero \
         else ctx.from_dict({})
 
 
-def from_flint(poly, gens) -> sp.Expr:
-    """An ``fmpq_mpoly`` back as a SymPy expression, ``s`` replaced by sqrt(3)."""
+def from_flint(poly, gens, field=None) -> sp.Expr:
+    """An ``fmpq_mpoly`` back as a SymPy expression: ``s`` replaced by sqrt(3), or the field's
+    generator written in the reader's form when ``field`` is given."""
     out = []
     for m, c in poly.to_dict().items():
         out.append(sp.Rational(int(c.p), int(c.q)) * sp.Mul(*[g**k for g, k in zip(gens, m)]))
-    return sp.expand(sp.Add(*out).subs(SQRT3, sp.sqrt(3)))
+    e = sp.expand(sp.Add(*out))
+    return field.from_generator(e) if field is not None else sp.expand(e.subs(SQRT3, sp.sqrt(3)))
 
 
-def reduce_sqrt3(poly, ctx):
-    """Remainder of ``poly`` modulo ``s**2 - 3`` (``s`` is the first, lex-largest variable)."""
+def reduce_sqrt3(poly, ctx, field=None):
+    """Remainder of ``poly`` modulo ``s**2 - 3`` (or the field's minimal polynomial); the
+    constant's variable is the first, lex-largest one."""
     s = ctx.gens()[0]
-    _, r = divmod(poly, s**2 - 3)
+    relation = s**2 - 3
+    if field is not None:
+        relation = to_flint(field.minimal_polynomial, (field.generator,) + tuple(
+            sp.Symbol(n) for n in ctx.names()[1:]), ctx)
+    _, r = divmod(poly, relation)
     return r
 
 
@@ -63,15 +75,16 @@ def flint_dkm_resultant(design: Design) -> sp.Expr:
     """
     from .dkm import distance_equations
 
-    gens = (SQRT3, S.rho2x, S.rho3x, S.rho1x) + S.actuated
+    K = design.field
+    gens = (K.generator, S.rho2x, S.rho3x, S.rho1x) + S.actuated
     ctx = _context(gens)
-    e12, e13, e23 = (to_flint(e, gens, ctx) for e in distance_equations(design))
-    r1 = reduce_sqrt3(e12.resultant(e23, str(S.rho2x)), ctx)
-    r2 = reduce_sqrt3(e13.resultant(r1, str(S.rho3x)), ctx)
-    return from_flint(r2, gens)
+    e12, e13, e23 = (to_flint(e, gens, ctx, K) for e in distance_equations(design))
+    r1 = reduce_sqrt3(e12.resultant(e23, str(S.rho2x)), ctx, K)
+    r2 = reduce_sqrt3(e13.resultant(r1, str(S.rho3x)), ctx, K)
+    return from_flint(r2, gens, K)
 
 
-def flint_det(matrix, gens=None) -> sp.Expr:
+def flint_det(matrix, gens=None, field=None) -> sp.Expr:
     """Determinant of a square SymPy matrix of polynomials (sqrt(3) allowed), by fraction-free Bareiss.
 
     The elimination runs in Q[s, ...] with ``s`` free, where every Bareiss
@@ -86,11 +99,12 @@ def flint_det(matrix, gens=None) -> sp.Expr:
     n = M.rows
     if M.cols != n:
         raise ValueError(f"flint_det needs a square matrix, got {M.shape}")
+    const = field.generator if field is not None else SQRT3
     if gens is None:
-        free = set().union(*(sp.sympify(e).free_symbols for e in M)) - {SQRT3}
-        gens = (SQRT3,) + tuple(sorted(free, key=str))
+        free = set().union(*(sp.sympify(e).free_symbols for e in M)) - {SQRT3, const}
+        gens = (const,) + tuple(sorted(free, key=str))
     ctx = _context(gens)
-    a = [[to_flint(M[i, j], gens, ctx) for j in range(n)] for i in range(n)]
+    a = [[to_flint(M[i, j], gens, ctx, field) for j in range(n)] for i in range(n)]
     one = ctx.from_dict({(0,) * len(gens): 1})
     prev, sign = one, 1
     for k in range(n - 1):
@@ -105,7 +119,7 @@ def flint_det(matrix, gens=None) -> sp.Expr:
                 # exact division in Q[s, ...]; s is reduced modulo s^2 - 3 only at the end
                 a[i][j] = (a[i][j] * a[k][k] - a[i][k] * a[k][j]) / prev
         prev = a[k][k]
-    return sp.expand(sign * from_flint(reduce_sqrt3(a[n - 1][n - 1], ctx), gens))
+    return sp.expand(sign * from_flint(reduce_sqrt3(a[n - 1][n - 1], ctx, field), gens, field))
 
 
 def benchmark_steps(design: Design) -> list:
@@ -115,17 +129,21 @@ def benchmark_steps(design: Design) -> list:
     step from the design; ``flint_step`` is ``None`` where no independent
     computation exists.
     """
-    from . import dkm, groebner, singularity
+    from . import dkm, orientations, selfmotion, singularity
 
     A = singularity.jacobians(design)[0]
+    K = design.field
+    heavy = K.degree > 4 or any(c.constants for c in orientations.real_components(design))
     steps = [
         ("resultant elimination (DKM polynomial)", lambda: dkm._dkm_poly.__wrapped__(design),
          lambda: flint_dkm_resultant(design)),
-        ("det A (Eq. (21))", lambda: sp.expand(A.det(method="berkowitz")), lambda: flint_det(A)),
+        ("det A (Eq. (21))", lambda: singularity._det_A.__wrapped__(design), lambda: flint_det(A, field=K)),
         ("factorization of det A", lambda: singularity._parallel_singularity.__wrapped__(design), None),
+        ("self-motion components", lambda: selfmotion._components.__wrapped__(design), None),
     ]
     for with_norm in (True, False):
         name = "Groebner basis, self-motion elimination" + ("" if with_norm else " without the unit norm")
-        steps.append((name, (lambda w=with_norm: groebner.self_motion_elimination(design, w, engine="sympy")),
-                      (lambda w=with_norm: groebner.self_motion_elimination(design, w, engine="flint"))))
+        first = "singular" if heavy else "sympy"
+        steps.append((name, (lambda w=with_norm, e=first: orientations._elimination.__wrapped__(design, 0, w, e)),
+                      None if heavy else (lambda w=with_norm: orientations._elimination.__wrapped__(design, 0, w, "flint"))))
     return steps

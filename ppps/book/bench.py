@@ -35,6 +35,8 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
+#: a layout whose angles are not multiples of 15 degrees (field of degree 6): each symbolic step <= 30 s
+SYMBOLIC_LAYOUT = (0, 100, -130)
 #: the design of the variant-run measure: leg angles that are not multiples of 15 degrees, edge 1.5
 VARIANT = {"name": "bench-variant", "leg_angles_deg": [0, 100, -130], "edge": 1.5}
 TARGETS = {"cold build (s)": 90.0, "unchanged rebuild (s)": 10.0, "solver speed-up": 100.0, "symbolic step (s)": 10.0}
@@ -127,13 +129,15 @@ def measure_symbolic() -> list[dict]:
     import ppps
     from ppps import engines
 
-    d = ppps.paper_design()
     rows = []
-    for name, sympy_step, flint_step in engines.benchmark_steps(d):
-        t_sympy, _ = _timed(sympy_step)
-        t_flint = _timed(flint_step)[0] if flint_step else None
-        rows.append({"step": name, "sympy (s)": t_sympy, "flint (s)": t_flint,
-                     "ratio sympy/flint": (t_sympy / t_flint) if t_flint else None})
+    for d in (ppps.paper_design(), ppps.Design(leg_angles_deg=SYMBOLIC_LAYOUT)):
+        label = "" if d == ppps.paper_design() else f" [legs {', '.join(map(str, SYMBOLIC_LAYOUT))}]"
+        for name, sympy_step, flint_step in engines.benchmark_steps(d):
+            t_sympy, _ = _timed(sympy_step)
+            t_flint = _timed(flint_step)[0] if flint_step else None
+            rows.append({"step": name + label, "sympy (s)": t_sympy, "flint (s)": t_flint,
+                         "ratio sympy/flint": (t_sympy / t_flint) if t_flint else None,
+                         "target": 10 if not label else 30})
     return rows
 
 
@@ -191,8 +195,8 @@ def markdown(results: dict) -> str:
             value = f"failed: {v['failed']}" if "failed" in v else _fmt(v["seconds"])
             lines.append(f"| {what} | {_escape_cell(value)} | |")
     for row in results.get("symbolic", []):
-        lines.append(f"| {row['step']}: SymPy (s) / flint (s) / ratio | {_fmt(row['sympy (s)'])} / "
-                     f"{_fmt(row['flint (s)'])} / {_fmt(row['ratio sympy/flint'])} | SymPy ≤ 10 |")
+        lines.append(f"| {row['step']}: first engine (s) / flint (s) / ratio | {_fmt(row['sympy (s)'])} / "
+                     f"{_fmt(row['flint (s)'])} / {_fmt(row['ratio sympy/flint'])} | ≤ {row.get('target', 10)} |")
     s = results.get("solver")
     if s:
         lines.append(f"| vectorized DKM, {s['points']} points (s) | {_fmt(s['vectorized (s)'])} | |")
