@@ -30,4 +30,12 @@ def test_the_benchmark_lists_every_symbolic_step_with_both_engines():
     names = [name for name, _, _ in steps]
     assert any("resultant" in n for n in names) and any("det A" in n for n in names)
     assert sum("Groebner" in n for n in names) == 2
-    assert all(flint_step is not None for name, _, flint_step in steps if "factorization" not in name)
+    assert all(flint_step is not None for name, _, flint_step in steps
+               if "factorization" not in name and "components" not in name)
+
+
+def test_flint_agrees_with_sympy_for_a_layout_outside_15_degree_multiples():
+    d = ppps.Design(leg_angles_deg=(0, 100, -130))
+    K = d.field
+    A = ppps.jacobians(d)[0]
+    assert K.reduce(K.to_generator(engines.flint_det(A, field=K) - ppps.singularity._det_A(d))) == 0
