@@ -163,7 +163,18 @@ class GeneralSingularity:
     constant: sp.Expr
     common: list
     layout_factor: sp.Expr
-    coefficients: dict
+
+    @functools.cached_property
+    def coefficients(self) -> dict:
+        """The layout factor's coefficients written with the leg angles (see the class docstring)."""
+        trig = {**dict(zip(LAYOUT_COS, (sp.cos(t) for t in THETA))), **dict(zip(LAYOUT_SIN, (sp.sin(t) for t in THETA)))}
+        P = sp.Poly(self.layout_factor, *S.quaternion)
+
+        def coefficient(monom, scale):
+            return sp.factor(sp.trigsimp(sp.fu(sp.expand(P.coeff_monomial(monom) * scale).subs(trig))))
+        q1, q2, q3, q4 = S.quaternion
+        return {"upright": (coefficient(q1**2, 1 / sp.sqrt(3)), coefficient(q1 * q4, 1 / (2 * sp.sqrt(3)))),
+                "flipped": (coefficient(q2**2, -1 / sp.sqrt(3)), coefficient(q2 * q3, -1 / (2 * sp.sqrt(3))))}
 
 
 @functools.lru_cache(maxsize=None)
@@ -202,16 +213,7 @@ def general_parallel_singularity() -> GeneralSingularity:
         else:
             common.append(_normalized(f))
             const *= sp.Poly(f, *S.quaternion).LC() ** m
-    layout = sp.expand(layout)
-    trig = {**dict(zip(LAYOUT_COS, (sp.cos(t) for t in THETA))), **dict(zip(LAYOUT_SIN, (sp.sin(t) for t in THETA)))}
-    P = sp.Poly(layout, *S.quaternion)
-
-    def coefficient(monom, scale):
-        return sp.factor(sp.trigsimp(sp.fu(sp.expand(P.coeff_monomial(monom) * scale).subs(trig))))
-    q1, q2, q3, q4 = S.quaternion
-    coefficients = {"upright": (coefficient(q1**2, 1 / sp.sqrt(3)), coefficient(q1 * q4, 1 / (2 * sp.sqrt(3)))),
-                    "flipped": (coefficient(q2**2, -1 / sp.sqrt(3)), coefficient(q2 * q3, -1 / (2 * sp.sqrt(3))))}
-    return GeneralSingularity(det, sp.nsimplify(const), common, layout, coefficients)
+    return GeneralSingularity(det, sp.nsimplify(const), common, sp.expand(layout))
 
 
 def _layout_values(design: Design) -> dict:
@@ -478,10 +480,42 @@ def singularity_surfaces(design: Design) -> list:
     return out
 
 
-def _quadric_parts(surface):
+def _has_generator(expr) -> bool:
+    return any(_is_generator(v) for v in sp.sympify(expr).free_symbols)
+
+
+def _numeric(expr):
+    """``expr`` with every field generator gamma_N replaced by its value (30 digits)."""
+    expr = sp.sympify(expr)
+    gens = [v for v in expr.free_symbols if _is_generator(v)]
+    return expr.xreplace({g: sp.N(_generator_value(g), 30) for g in gens}) if gens else expr
+
+
+def _as_float(expr) -> float:
+    return float(_numeric(expr))
+
+
+def _surface_expr(surface) -> sp.Expr:
     f = sp.expand(sp.sympify(surface))
-    if not f.free_symbols <= set(_ORIENTATION):
+    if not {v for v in f.free_symbols if not _is_generator(v)} <= set(_ORIENTATION):
         raise ValueError(f"a surface must be a polynomial in q2, q3, q4, got {f}")
+    return f
+
+
+def surface_degree(surface) -> int:
+    """Total degree of a surface polynomial f(q2, q3, q4).
+
+    Examples
+    --------
+    >>> surface_degree(2*S.q2**2 + 2*S.q3**2 - 1)
+    2
+    """
+    f = _surface_expr(surface)
+    return sp.Poly(f, *_ORIENTATION).total_degree()
+
+
+def _quadric_parts(surface):
+    f = _surface_expr(surface)
     p = sp.Poly(f, *_ORIENTATION)
     if p.total_degree() != 2:
         raise ValueError(f"not a quadric (degree {p.total_degree()}): {f}")
@@ -491,20 +525,44 @@ def _quadric_parts(surface):
     return M, b, c
 
 
+_SURFACE_NAMES = {1: "plane", 3: "cubic surface", 4: "quartic surface"}
+
+
+def _eigen_pairs(N):
+    """(eigenvalue, unit eigenvector) pairs of the symmetric matrix N, exact when possible.
+
+    Exact for a diagonal N or one without the field generator; otherwise floats."""
+    if all(N[i, j] == 0 for i in range(3) for j in range(3) if i != j):
+        return [(sp.radsimp(N[i, i]), [sp.Integer(int(k == i)) for k in range(3)]) for i in range(3)], True
+    if not _has_generator(N):
+        pairs = []
+        for lam, _, vecs in N.eigenvects():
+            for v in vecs:
+                pairs.append((sp.nsimplify(lam), list(v / v.norm())))
+        return pairs, True
+    values, vectors = np.linalg.eigh(np.array(N.applyfunc(_as_float), dtype=float))
+    return [(sp.Float(lam, 15), [sp.Float(c, 15) for c in vectors[:, k]]) for k, lam in enumerate(values)], False
+
+
 def classify_quadric(surface) -> dict:
-    """Type and dimensions of a quadric surface f(q2, q3, q4) = 0 centred at the origin.
+    """Type and dimensions of a singularity surface f(q2, q3, q4) = 0 (a quadric centred at the origin, or not).
 
     Used to decide whether the surfaces of Eq. (22) are the cylinder and the
-    ellipsoid the paper names.  The surface is written u^T M u + c = 0; with
-    no linear term, the eigenvalues of M (scaled by -c) fix the type and the
-    semi-axes 1/sqrt(lambda_i / -c), the eigenvectors the axes.
+    ellipsoid the paper names.  A quadric is written u^T M u + c = 0; with no
+    linear term, the eigenvalues of M (scaled by -c) fix the type and the
+    semi-axes 1/sqrt(lambda_i / -c), the eigenvectors the axes.  A surface of
+    another degree is not classified further: its type names the degree
+    (``"quartic surface"``), with no semi-axes.
 
     Returns
     -------
     dict
-        ``type`` (e.g. ``"spheroid (oblate)"``, ``"circular cylinder"``),
+        ``type`` (e.g. ``"spheroid (oblate)"``, ``"circular cylinder"``, ``"quartic surface"``),
+        ``degree`` (total degree of f), ``quadric`` (bool),
         ``semi_axes``: list of (length, direction) for the finite axes,
-        ``axis``: direction of a cylinder's axis (or ``None``).
+        ``axis``: direction of a cylinder's axis (or ``None``),
+        ``exact``: whether lengths and directions are exact (floats when the
+        coefficients lie in a field without radicals and M is not diagonal).
 
     Examples
     --------
@@ -512,32 +570,46 @@ def classify_quadric(surface) -> dict:
     'circular cylinder'
     >>> classify_quadric(S.q2**2 + S.q3**2 + 2*S.q4**2 - 1)["semi_axes"][0][0]
     sqrt(2)/2
+    >>> classify_quadric(S.q2**4 + S.q3**2 - S.q4**2 - 1)["type"]
+    'quartic surface'
     """
+    degree = surface_degree(surface)
+    if degree != 2:
+        kind = _SURFACE_NAMES.get(degree, f"surface of degree {degree}")
+        return {"type": kind, "degree": degree, "quadric": False, "semi_axes": [], "axis": None, "exact": True}
     M, b, c = _quadric_parts(surface)
     if any(v != 0 for v in b):
         raise ValueError(f"only quadrics centred at the origin (no linear terms) are classified: {surface}")
+    base = {"degree": 2, "quadric": True}
     if c == 0:
-        return {"type": "cone or degenerate quadric", "semi_axes": [], "axis": None}
-    pairs = []
-    for lam, _, vecs in (M / -c).eigenvects():
-        for v in vecs:
-            pairs.append((sp.nsimplify(lam), list(v / v.norm())))
-    pairs.sort(key=lambda p: -float(p[0]))
-    signs = [sp.sign(lam) for lam, _ in pairs]
+        return {**base, "type": "cone or degenerate quadric", "semi_axes": [], "axis": None, "exact": True}
+    pairs, exact = _eigen_pairs(M / -c)
+    pairs.sort(key=lambda p: -_as_float(p[0]))
+    tol = 1e-12
+
+    def sign(lam):
+        v = _as_float(lam)
+        return 0 if abs(v) < tol else (1 if v > 0 else -1)
+    signs = [sign(lam) for lam, _ in pairs]
     pos, zero, neg = signs.count(1), signs.count(0), signs.count(-1)
-    semi = [(sp.radsimp(1 / sp.sqrt(lam)), v) for lam, v in pairs if lam > 0]
-    axis = next((v for lam, v in pairs if lam == 0), None)
-    lengths = [s for s, _ in semi]
+    semi = [(sp.radsimp(1 / sp.sqrt(lam)) if exact else sp.Float(1 / math.sqrt(_as_float(lam)), 15), v)
+            for (lam, v), sg in zip(pairs, signs) if sg > 0]
+    axis = next((v for (lam, v), sg in zip(pairs, signs) if sg == 0), None)
+    lengths = [_as_float(s) for s, _ in semi]
+
+    def same(a, b):
+        return abs(a - b) < 1e-12 * max(1.0, abs(a))
     if pos == 3:
-        if len(set(lengths)) == 1:
+        distinct = 1 + (not same(lengths[0], lengths[1])) + (not same(lengths[1], lengths[2]))
+        if distinct == 1:
             kind = "sphere"
-        elif len(set(lengths)) == 2:
+        elif distinct == 2:
             # lengths ascend: two long equal axes and a short one make a flattened (oblate) spheroid
-            kind = "spheroid (oblate)" if lengths[1] == lengths[2] else "spheroid (prolate)"
+            kind = "spheroid (oblate)" if same(lengths[1], lengths[2]) else "spheroid (prolate)"
         else:
             kind = "ellipsoid"
     elif pos == 2 and zero == 1:
-        kind = "circular cylinder" if lengths[0] == lengths[1] else "elliptic cylinder"
+        kind = "circular cylinder" if same(lengths[0], lengths[1]) else "elliptic cylinder"
     elif pos == 1 and zero == 2:
         kind = "pair of parallel planes"
     elif pos == 2 and neg == 1:
@@ -548,36 +620,17 @@ def classify_quadric(surface) -> dict:
         kind = "hyperbolic cylinder"
     else:
         kind = "empty (no real points)"
-    return {"type": kind, "semi_axes": semi, "axis": axis}
+    return {**base, "type": kind, "semi_axes": semi, "axis": axis, "exact": exact}
 
 
-def surface_mesh(surface, resolution: int = 60):
-    """Points of a quadric surface f(q2, q3, q4) = 0 inside the unit ball, for plotting (Figure 3).
-
-    Ellipsoids and elliptic cylinders are parametrized in their principal
-    axes; a cylinder is cut exactly by the unit sphere (its height varies with
-    the angle around the axis).  Points outside the ball are NaN.
-
-    Parameters
-    ----------
-    surface : sympy.Expr in q2, q3, q4
-    resolution : int
-        Number of samples along each parameter (at least 8).
-
-    Returns
-    -------
-    (Q2, Q3, Q4) : three arrays of shape (resolution, resolution)
-
-    Examples
-    --------
-    >>> Q2, Q3, Q4 = surface_mesh(2*S.q2**2 + 2*S.q3**2 - 1, 16)
-    >>> Q2.shape, bool(np.nanmax(Q2**2 + Q3**2 + Q4**2) <= 1 + 1e-12)
-    ((16, 16), True)
-    """
+def _check_resolution(resolution):
     if isinstance(resolution, bool) or not isinstance(resolution, (int, np.integer)) or resolution < 8:
         raise ValueError(f"resolution must be an integer of at least 8, got {resolution!r}")
-    info = classify_quadric(surface)
-    axes = [(float(s), np.array([float(c) for c in v])) for s, v in info["semi_axes"]]
+
+
+def _quadric_mesh(info, resolution):
+    """The principal-axis parametrization of an ellipsoid or elliptic cylinder (None for other types)."""
+    axes = [(_as_float(s), np.array([_as_float(c) for c in v])) for s, v in info["semi_axes"]]
     t = np.linspace(0.0, 2 * np.pi, resolution)
     if info["type"] in ("sphere", "ellipsoid", "spheroid (oblate)", "spheroid (prolate)"):
         phi = np.linspace(0.0, np.pi, resolution)
@@ -587,27 +640,229 @@ def surface_mesh(surface, resolution: int = 60):
             + (c * np.cos(PHI))[..., None] * ec
     elif info["type"] in ("circular cylinder", "elliptic cylinder"):
         (a, ea), (b, eb) = axes
-        axis = np.array([float(c) for c in info["axis"]])
+        axis = np.array([_as_float(c) for c in info["axis"]])
         s = np.linspace(-1.0, 1.0, resolution)
         T, SS = np.meshgrid(t, s)
         ring = (a * np.cos(T))[..., None] * ea + (b * np.sin(T))[..., None] * eb
         height = np.sqrt(np.clip(1.0 - np.sum(ring**2, axis=-1), 0.0, None))
         pts = ring + (SS * height)[..., None] * axis
     else:
-        raise ValueError(f"cannot mesh a {info['type']}: {surface}")
+        return None
     outside = np.sum(pts**2, axis=-1) > 1.0 + 1e-12
     pts[outside] = np.nan
+    return pts
+
+
+def _homogeneous_parts(surface):
+    """NumPy functions u -> f_k(u) of the homogeneous parts of f (f(r u) = sum_k f_k(u) r^k)."""
+    f = _numeric(_surface_expr(surface))
+    P = sp.Poly(f, *_ORIENTATION)
+    parts = {}
+    for monom, coeff in P.terms():
+        k = sum(monom)
+        parts[k] = parts.get(k, 0) + float(coeff) * sp.Mul(*(v**e for v, e in zip(_ORIENTATION, monom)))
+    degree = P.total_degree()
+    funcs = [sp.lambdify(_ORIENTATION, parts.get(k, sp.Integer(0)), "numpy") for k in range(degree + 1)]
+    return funcs, degree
+
+
+def _radial_sheets(surface, resolution):
+    """Sheets of f = 0 in the unit ball by radial sampling: on each ray from the origin, the roots
+    r in (0, 1] of the polynomial f(r u); the j-th smallest root of every ray forms sheet j."""
+    funcs, degree = _homogeneous_parts(surface)
+    theta = np.linspace(0.0, 2 * np.pi, resolution)
+    phi = np.linspace(0.0, np.pi, resolution)
+    T, PHI = np.meshgrid(theta, phi)
+    U = np.stack([np.cos(T) * np.sin(PHI), np.sin(T) * np.sin(PHI), np.cos(PHI)], axis=-1)
+    coeffs = np.stack([np.broadcast_to(np.asarray(g(U[..., 0], U[..., 1], U[..., 2]), dtype=float), T.shape)
+                       for g in funcs], axis=-1)
+    roots = np.full(T.shape + (degree,), np.nan)
+    for idx in np.ndindex(T.shape):
+        c = coeffs[idx]
+        nz = np.nonzero(np.abs(c) > 1e-14 * max(1.0, np.abs(c).max()))[0]
+        if len(nz) == 0 or nz[-1] == 0:
+            continue
+        found = []
+        for z in np.roots(c[: nz[-1] + 1][::-1]):
+            if abs(z.imag) > 1e-7 or not (1e-9 < z.real <= 1.0 + 1e-9):
+                continue
+            r = z.real
+            for _ in range(3):  # Newton polish on the polynomial in r
+                val = np.polyval(c[::-1], r)
+                der = np.polyval(np.polyder(c[::-1]), r)
+                if der == 0:
+                    break
+                r -= val / der
+            if 0 < r <= 1.0 + 1e-9:
+                found.append(min(r, 1.0))
+        for j, r in enumerate(sorted(found)):
+            roots[idx + (j,)] = r
+    sheets = []
+    for j in range(degree):
+        R = roots[..., j]
+        if np.all(np.isnan(R)):
+            continue
+        sheets.append(R[..., None] * U)
+    return sheets
+
+
+def surface_sheets(surface, resolution: int = 60) -> list:
+    """Sampled sheets of a surface f(q2, q3, q4) = 0 inside the unit ball, for plotting (Figure 3).
+
+    Ellipsoids and elliptic cylinders are parametrized in their principal axes
+    (one sheet; a cylinder is cut exactly by the unit sphere).  Any other
+    surface, a quartic for instance, is sampled along rays from the origin:
+    for each direction u of a (theta, phi) grid on the sphere the roots
+    r in (0, 1] of the polynomial f(r u) are found, and the j-th smallest root
+    of every ray makes sheet j.  Points that do not exist are NaN.
+
+    Returns
+    -------
+    list of arrays of shape (resolution, resolution, 3)
+
+    Examples
+    --------
+    >>> sheets = surface_sheets(S.q2**2 - S.q3**2 + S.q4**2 - S.q4**4 - S.q2**2 * S.q3**2 - 0.1, 16)
+    >>> bool(all(np.nanmax(np.sum(s**2, axis=-1)) <= 1 + 1e-12 for s in sheets))
+    True
+    """
+    _check_resolution(resolution)
+    info = classify_quadric(surface)
+    if info["quadric"] and info["semi_axes"]:
+        pts = _quadric_mesh(info, resolution)
+        if pts is not None:
+            return [pts]
+    return _radial_sheets(surface, resolution)
+
+
+def surface_mesh(surface, resolution: int = 60):
+    """Points of a surface f(q2, q3, q4) = 0 inside the unit ball, for plotting (Figure 3).
+
+    The sheets of :func:`surface_sheets` stacked along the first axis, separated
+    by a row of NaN (so that a surface plot does not join them).  Points outside
+    the ball or missing are NaN.
+
+    Parameters
+    ----------
+    surface : sympy.Expr in q2, q3, q4
+    resolution : int
+        Number of samples along each parameter (at least 8).
+
+    Returns
+    -------
+    (Q2, Q3, Q4) : three arrays of shape (k * (resolution + 1) - 1, resolution) for k sheets
+        (``(resolution, resolution)`` for a quadric)
+
+    Examples
+    --------
+    >>> Q2, Q3, Q4 = surface_mesh(2*S.q2**2 + 2*S.q3**2 - 1, 16)
+    >>> Q2.shape, bool(np.nanmax(Q2**2 + Q3**2 + Q4**2) <= 1 + 1e-12)
+    ((16, 16), True)
+    """
+    sheets = surface_sheets(surface, resolution)
+    if not sheets:
+        empty = np.full((resolution, resolution), np.nan)
+        return empty, empty.copy(), empty.copy()
+    gap = np.full((1, resolution, 3), np.nan)
+    parts = []
+    for k, s in enumerate(sheets):
+        if k:
+            parts.append(gap)
+        parts.append(s)
+    pts = np.concatenate(parts, axis=0)
     return pts[..., 0], pts[..., 1], pts[..., 2]
 
 
-def nearest_singular_orientation(surface, avoid=()) -> tuple:
-    """A unit quaternion (q1 >= 0) of ``surface`` closest to the identity, exactly.
+def _exact_nearest(surface, info, avoid, factors=()):
+    shortest = min(float(p[0]) for p in info["semi_axes"])
+    if shortest > 1:
+        raise ValueError(f"{surface} has no point inside the unit ball")
+    candidates = []
+    for length, direction in info["semi_axes"]:
+        if abs(float(length) - shortest) < 1e-12:
+            for sign in (1, -1):
+                vec = [sp.radsimp(sign * length * c) for c in direction]
+                candidates.append((sp.radsimp(sp.sqrt(1 - sum(c**2 for c in vec))), *vec))
 
-    The points of the quadric nearest the origin of (q2, q3, q4) (the ends of
-    its shortest semi-axes) have the largest q1, i.e. the smallest rotation
-    angle.  When several semi-axes are shortest, the first whose end is on none
-    of the surfaces in ``avoid`` is taken, so that the orientation represents
-    this family alone.
+    def on(other, q):
+        return sp.expand(sp.sympify(other).subs(dict(zip(_ORIENTATION, q[1:])))) == 0
+
+    def singular(q):
+        return not factors or any(abs(_as_float(sp.sympify(f).subs(dict(zip(S.quaternion, q))))) < 1e-12
+                                  for f in factors)
+    good = [q for q in candidates if singular(q)] or candidates
+    for q in good:
+        if not any(on(other, q) for other in avoid):
+            return q
+    return good[0]
+
+
+def singular_mask(factors, points, tol: float = 1e-8) -> np.ndarray:
+    """Which points u = (q2, q3, q4) of the unit ball are singular: some factor of det A vanishes at
+    q = (sqrt(1 - |u|^2), u) (relative tolerance ``tol``).
+
+    :func:`eliminate_q1` turns a factor f that is not even in q1 into the surface
+    f(q1, u) f(-q1, u) = 0, which is the singular set together with its reflection
+    u -> -u (f(-q1, u) = -f(q1, -u) for a linear f, and = f(q1, -u) for a quadratic
+    form); with q1 >= 0 only the points where f itself vanishes are singular.
+
+    Examples
+    --------
+    >>> bool(singular_mask([S.q1 - 2 * S.q4], [[0, 0, 5**-0.5], [0, 0, -5**-0.5]]).tolist() == [True, False])
+    True
+    """
+    pts = np.atleast_2d(np.asarray(points, dtype=float))
+    q1 = np.sqrt(np.clip(1.0 - np.sum(pts**2, axis=1), 0.0, None))
+    q = np.column_stack([q1, pts])
+    mask = np.zeros(len(pts), dtype=bool)
+    for f in factors:
+        f = _numeric(f)
+        g = sp.lambdify(S.quaternion, f, "numpy")
+        scale = sum(abs(float(c)) for c in sp.Poly(f, *S.quaternion).coeffs())
+        vals = np.broadcast_to(np.asarray(g(*q.T), dtype=float), (len(pts),))
+        mask |= np.abs(vals) <= tol * scale
+    return mask
+
+
+def _lagrange_polish(f_num, grad, hess, u):
+    """Newton on the conditions of min |u|^2 subject to f(u) = 0, started at ``u`` (None if it fails)."""
+    g = np.array(grad(*u), dtype=float)
+    lam = 2 * (u @ g) / (g @ g)
+    x = np.concatenate([u, [lam]])
+    for _ in range(40):
+        u, lam = x[:3], x[3]
+        g = np.array(grad(*u), dtype=float)
+        H = np.array(hess(*u), dtype=float)
+        F = np.concatenate([2 * u - lam * g, [f_num(*u)]])
+        if np.abs(F).max() < 1e-14:
+            return u
+        J = np.zeros((4, 4))
+        J[:3, :3] = 2 * np.eye(3) - lam * H
+        J[:3, 3] = -g
+        J[3, :3] = g
+        try:
+            x = x - np.linalg.solve(J, F)
+        except np.linalg.LinAlgError:
+            return None
+    u = x[:3]
+    return u if abs(f_num(*u)) < 1e-12 else None
+
+
+def nearest_singular_orientation(surface, avoid=(), resolution: int = 48, factors=()) -> tuple:
+    """A unit quaternion (q1 >= 0) of ``surface`` closest to the identity.
+
+    The points of the surface nearest the origin of (q2, q3, q4) have the
+    largest q1, i.e. the smallest rotation angle.  For a quadric with exact
+    semi-axes these are the ends of its shortest semi-axes, returned exactly;
+    when several semi-axes are shortest, the first whose end is on none of the
+    surfaces in ``avoid`` is taken, so that the orientation represents this
+    family alone.  For any other surface (a quartic, or coefficients without a
+    radical form) the point is found numerically: the radial samples of
+    :func:`surface_sheets` nearest the origin, off the surfaces in ``avoid``,
+    are refined by Newton's method on the Lagrange conditions of
+    min |u|^2 subject to f(u) = 0; the result is a tuple of floats.  With
+    ``factors`` (factors of det A), only points where one of them vanishes at
+    q1 = sqrt(1 - |u|^2) are taken (see :func:`singular_mask`).
 
     Examples
     --------
@@ -615,30 +870,44 @@ def nearest_singular_orientation(surface, avoid=()) -> tuple:
     (sqrt(2)/2, 0, 0, sqrt(2)/2)
     >>> nearest_singular_orientation(2*S.q2**2 + 2*S.q3**2 - 1, avoid=[2*S.q2**2 + 2*S.q4**2 - 1])
     (sqrt(2)/2, 0, sqrt(2)/2, 0)
+    >>> q = nearest_singular_orientation(S.q2**4 + S.q3**2 + 2*S.q4**2 - S.q2**2 - 0.5)
+    >>> [round(float(c), 6) for c in q]
+    [0.866025, 0.0, 0.0, 0.5]
     """
     info = classify_quadric(surface)
-    if not info["semi_axes"]:
-        raise ValueError(f"{surface} has no finite semi-axis")
-    shortest = min(float(p[0]) for p in info["semi_axes"])
-    if shortest > 1:
+    if info["quadric"] and info["semi_axes"] and info["exact"]:
+        return _exact_nearest(surface, info, avoid, factors)
+    f = _numeric(_surface_expr(surface))
+    f_num = sp.lambdify(_ORIENTATION, f, "numpy")
+    grad = sp.lambdify(_ORIENTATION, [sp.diff(f, v) for v in _ORIENTATION], "numpy")
+    hess = sp.lambdify(_ORIENTATION, sp.hessian(f, _ORIENTATION).tolist(), "numpy")
+    others = [sp.lambdify(_ORIENTATION, _numeric(_surface_expr(g)), "numpy") for g in avoid]
+    pts = np.concatenate([s.reshape(-1, 3) for s in surface_sheets(surface, resolution)] or [np.zeros((0, 3))])
+    pts = pts[~np.isnan(pts).any(axis=1)]
+    if factors and len(pts):
+        pts = pts[singular_mask(factors, pts)]
+    if not len(pts):
         raise ValueError(f"{surface} has no point inside the unit ball")
-    candidates = []
-    for length, direction in info["semi_axes"]:
-        if abs(float(length) - shortest) < 1e-12:
-            vec = [sp.radsimp(length * c) for c in direction]
-            candidates.append((sp.radsimp(sp.sqrt(1 - sum(c**2 for c in vec))), *vec))
 
-    def on(other, q):
-        return sp.expand(sp.sympify(other).subs(dict(zip(_ORIENTATION, q[1:])))) == 0
-
-    for q in candidates:
-        if not any(on(other, q) for other in avoid):
-            return q
-    return candidates[0]
+    def off_others(u):
+        return all(abs(float(g(*u))) > 1e-6 for g in others)
+    order = np.argsort(np.sum(pts**2, axis=1))
+    best = pts[order[0]]
+    for k in order:
+        u0 = pts[k]
+        if not off_others(u0):
+            continue
+        u = _lagrange_polish(f_num, grad, hess, u0)
+        best = u0 if u is None or u @ u > u0 @ u0 + 1e-9 or u @ u > 1 or not off_others(u) else u
+        break
+    q1 = math.sqrt(max(0.0, 1.0 - float(best @ best)))
+    return (q1, float(best[0]), float(best[1]), float(best[2]))
 
 
 def singular_family_orientations(design: Design) -> list:
     """One orientation per singularity surface of ``design`` (on that surface only, if possible).
+
+    Exact where :func:`nearest_singular_orientation` is exact, floats otherwise.
 
     Examples
     --------
@@ -647,7 +916,9 @@ def singular_family_orientations(design: Design) -> list:
     [sqrt(2)/2, 0]
     """
     surfaces = singularity_surfaces(design)
-    return [nearest_singular_orientation(f, avoid=[g for g in surfaces if g is not f]) for f in surfaces]
+    factors = [f for f, _ in parallel_singularity(design)[1]]
+    return [nearest_singular_orientation(f, avoid=[g for g in surfaces if g is not f], factors=factors)
+            for f in surfaces]
 
 
 # ---------------------------------------------------------------------------
@@ -666,7 +937,7 @@ def jacobian_function(design: Design):
     """
     _check_design(design)
     A, _ = _jacobians(design)
-    f = sp.lambdify(S.quaternion, A, "numpy")
+    f = sp.lambdify(S.quaternion, A.applyfunc(design.field.numeric), "numpy")
 
     def evaluate(q):
         q = np.asarray(q, dtype=float)
@@ -824,7 +1095,7 @@ def _scan_circle(design, rng, n):
     factors = [f for f, _ in parallel_singularity(design)[1]]
     roots, at_roots = [], []
     for f in factors:
-        g = sp.lambdify(S.quaternion, f, "numpy")
+        g = sp.lambdify(S.quaternion, design.field.numeric(f), "numpy")
         vals = np.array([g(*row) for row in q], dtype=float)
         found = []
         for k in np.nonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) < 0)[0]:
