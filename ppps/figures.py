@@ -79,13 +79,18 @@ def _box(ax, centre, axis, color, face, size=0.12):
                depthshade=False, zorder=5)
 
 
+def _design_np(design: Design, v):
+    """A design vector (exact, possibly in the field generator gamma_N) as floats."""
+    return np.array([float(design.field.numeric(c)) for c in v], dtype=float)
+
+
 def draw_platform(ax, design: Design, pose, *, color=None, face=None, alpha=0.55, labels=True,
                   linewidth=2.0):
     """Draw the platform triangle at ``pose`` on a 3-D axis; return its vertices (3 x 3 array)."""
     p = validate_pose(pose)
     R = rotation_matrix((p["q1"], p["q2"], p["q3"], p["q4"]))
     P = np.array([p["x"], p["y"], p["z"]])
-    C = np.array([R @ _np(V) + P for V in platform_points(design)])
+    C = np.array([R @ _design_np(design, V) + P for V in platform_points(design)])
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
     poly = Poly3DCollection([C], facecolor=face or COLORS["platform_face"], edgecolor=color or COLORS["platform"],
                             linewidth=linewidth, alpha=alpha)
@@ -97,6 +102,11 @@ def draw_platform(ax, design: Design, pose, *, color=None, face=None, alpha=0.55
     return C
 
 
+def _frame_np(design: Design, i: int) -> np.ndarray:
+    """Leg frame i as a float 3 x 3 array."""
+    return np.array(leg_frame(design, i).applyfunc(design.field.numeric).evalf(), dtype=float)
+
+
 def draw_robot(ax, design: Design, pose, *, labels=True, rail=0.9):
     """Draw the whole robot (base, legs, platform) at ``pose`` on a 3-D axis.
 
@@ -105,11 +115,11 @@ def draw_robot(ax, design: Design, pose, *, labels=True, rail=0.9):
     grey).  Rails of the actuated joints are drawn dashed, of length ``2*rail``.
     """
     joints = inverse_kinematics(design, pose)
-    A = [_np(a) for a in base_points(design)]
+    A = [_design_np(design, a) for a in base_points(design)]
     base = np.array(A + [A[0]])
     ax.plot(*base.T, color=COLORS["base"], linewidth=1.2, linestyle=":")
     for i in (1, 2, 3):
-        F = np.array(leg_frame(design, i).evalf(), dtype=float)
+        F = _frame_np(design, i)
         ex, ey, ez = F[:, 0], F[:, 1], F[:, 2]
         a = A[i - 1]
         ry, rz, rx = joints[f"rho{i}y"], joints[f"rho{i}z"], joints[f"rho{i}x"]
@@ -544,11 +554,11 @@ def singularity_surfaces_figure(surfaces, labels, *, resolution=60, elev=22, azi
     '$q_2$'
     """
     from matplotlib.patches import Patch
-    from .singularity import surface_mesh
+    from .singularity import surface_sheets
 
     if len(labels) != len(surfaces):
         raise ValueError(f"need one label per surface: {len(surfaces)} surfaces, {len(labels)} labels")
-    palette = [COLORS["surface_a"], COLORS["surface_b"], COLORS["accent"], COLORS["passive"]]
+    palette = [COLORS["surface_a"], COLORS["surface_b"], COLORS["platform"], COLORS["accent"], "#9467bd"]
     fig = plt.figure(figsize=(7.0, 6.0))
     ax = fig.add_subplot(projection="3d")
     u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 37), np.linspace(0, np.pi, 19))
@@ -557,9 +567,19 @@ def singularity_surfaces_figure(surfaces, labels, *, resolution=60, elev=22, azi
     handles = []
     for k, (f, label) in enumerate(zip(surfaces, labels)):
         color = palette[k % len(palette)]
-        X, Y, Z = surface_mesh(f, resolution)
-        ax.plot_surface(X, Y, Z, color=color, alpha=0.32, linewidth=0.25, edgecolor=color, shade=True,
-                        rstride=max(1, resolution // 20), cstride=max(1, resolution // 20))
+        for sheet in surface_sheets(f, resolution):
+            pts = sheet.copy()
+            if keep is not None:
+                flat = pts.reshape(-1, 3)
+                ok = ~np.isnan(flat).any(axis=1)
+                ok[ok] = np.asarray(keep(flat[ok]), dtype=bool)
+                flat[~ok] = np.nan
+            X, Y, Z = pts[..., 0], pts[..., 1], pts[..., 2]
+            if np.all(np.isnan(X)):
+                continue
+            stride = 1 if np.isnan(X).any() else max(1, resolution // 20)   # sampled sheets end at folds: full detail
+            ax.plot_surface(X, Y, Z, color=color, alpha=0.32, linewidth=0.25 if stride > 1 else 0.0, edgecolor=color,
+                            shade=True, rstride=stride, cstride=stride)
         handles.append(Patch(facecolor=color, edgecolor=color, alpha=0.6, label=label))
     handles.append(Patch(facecolor="white", edgecolor="0.6", label="unit sphere $q_2^2+q_3^2+q_4^2=1$"))
     ax.set_xlim(-1, 1)
@@ -618,11 +638,11 @@ def singular_poses_figure(design: Design, poses, titles):
         p = validate_pose(pose)
         R = rotation_matrix((p["q1"], p["q2"], p["q3"], p["q4"]))
         P = np.array([p["x"], p["y"], p["z"]])
-        C = np.array([R @ _np(V) + P for V in platform_points(design)])
+        C = np.array([R @ _design_np(design, V) + P for V in platform_points(design)])
         top.fill(C[:, 0], C[:, 1], facecolor=COLORS["platform_face"], edgecolor=COLORS["platform"], lw=2,
                  label="platform (plan view)")
         for i in (1, 2, 3):
-            F = np.array(leg_frame(design, i).evalf(), dtype=float)
+            F = _frame_np(design, i)
             ey = F[:, 1]
             line = np.array([C[i - 1] - 3 * ey, C[i - 1] + 3 * ey])
             top.plot(line[:, 0], line[:, 1], color=COLORS["actuated"], lw=1.0, ls="--",
