@@ -452,7 +452,9 @@ def self_motion_locus_figure(curves, points, surfaces, *, elev=22, azim=-58):
 
     Left: a 3-D view inside the unit ball of (q2, q3, q4) (unit quaternions
     with q1 >= 0), with the unit sphere as a light wireframe.  Right: the
-    section by the plane q3 = 0, where tangencies show as touching curves.
+    section by the plane q3 = 0, where tangencies show as touching curves.  Surfaces of revolution about the q4 axis
+    are drawn from their profile; any other surface (numeric coefficients) from
+    :func:`ppps.singularity.surface_mesh`, with its trace on q3 = 0 as a contour.
 
     Parameters
     ----------
@@ -461,8 +463,7 @@ def self_motion_locus_figure(curves, points, surfaces, *, elev=22, azim=-58):
     points : list of (label, (q2, q3, q4))
         Isolated points of the locus.
     surfaces : list of (label, SymPy polynomial in q2, q3, q4)
-        Surfaces of revolution about the q4 axis (the singularity surfaces),
-        drawn inside the unit ball.
+        The singularity surfaces (numeric coefficients), drawn inside the unit ball.
 
     Examples
     --------
@@ -489,7 +490,26 @@ def self_motion_locus_figure(curves, points, surfaces, *, elev=22, azim=-58):
     handles = [Line2D([], [], color="#808080", linestyle="--", label="unit sphere ($q_1 = 0$)")]
     for k, (label, f) in enumerate(surfaces):
         c = colors[k % len(colors)]
-        for br in _revolution_profile(f, q4_grid):
+        try:
+            profile = _revolution_profile(f, q4_grid)
+        except ValueError:
+            profile = None
+        if profile is None:
+            # any other surface: its mesh inside the ball, and the contour of its trace on q3 = 0
+            import sympy as sp
+            from . import symbols as S
+            from .singularity import surface_mesh
+            X, Y, Z = surface_mesh(f, 50)
+            ax.plot_surface(X, Y, Z, color=c, alpha=0.28, linewidth=0, shade=False)
+            g = np.linspace(-1, 1, 401)
+            G2, G4 = np.meshgrid(g, g)
+            fn = sp.lambdify((S.q2, S.q4), sp.expand(f).subs(S.q3, 0), "numpy")
+            vals = np.broadcast_to(np.asarray(fn(G2, G4), dtype=float), G2.shape).copy()
+            vals[G2**2 + G4**2 > 1] = np.nan
+            sec.contour(G2, G4, vals, levels=[0], colors=[c], linewidths=1.8)
+            handles.append(Line2D([], [], color=c, linewidth=1.8, label=label))
+            continue
+        for br in profile:
             q4s, rs = br[:, 0], br[:, 1]
             T, Q4 = np.meshgrid(theta, q4s)
             R = np.repeat(rs[:, None], len(theta), axis=1)

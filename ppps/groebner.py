@@ -57,6 +57,7 @@ __all__ = [
     "groebner_timed", "timed", "eliminate", "available_engines", "lift_sqrt3",
     "Certificate", "membership_certificate", "lift_certificate", "IdealComparison", "compare_ideals",
     "basis_properties", "dimension", "split_by_factors", "Component", "components", "vanishes_on",
+    "components_over_field", "numeric_points", "in_ideal_singular",
     "lift_to_quaternion", "rotation_of", "sphere",
     "gradients_parallel", "curve_tangent_in_surface", "fibre", "poses_on_fibre",
 ]
@@ -715,6 +716,131 @@ def components(basis, gens, order: str = "lex") -> list:
         out.append(Component(p, gens, dim, pts))
     out.sort(key=lambda c: (-c.dimension, [str(e) for e in c.exprs]))
     return out
+
+
+def components_over_field(basis, gens, parameter, minimal_polynomial, relations=()) -> list:
+    """The irreducible pieces of a zero set over a number field Q(parameter), by Singular.
+
+    ``basis`` holds polynomials in ``gens`` whose coefficients are polynomials in the
+    symbol ``parameter`` (e.g. gamma_N or ``s`` = sqrt(3)), an algebraic number with the
+    given ``minimal_polynomial``.  Singular's ``minAssGTZ`` (primdec.lib) computes the
+    minimal associated primes over the field itself (``ring (0, parameter)`` with
+    ``minpoly``), so pieces that split only over the field are separated, which a
+    factorization over Q would miss.  ``relations`` are further polynomials added to the
+    ideal (e.g. the defining polynomials of extra variables).  Points of zero-dimensional
+    pieces are left to :func:`numeric_points` (they depend on the embedding of the field).
+
+    Returns
+    -------
+    list of Component
+        Reduced lex bases (coefficients in ``parameter``, reduced modulo its minimal
+        polynomial), by decreasing dimension.
+    """
+    gens = tuple(gens)
+    if "singular" not in available_engines():
+        raise RuntimeError("components_over_field needs Singular (no 'Singular' on PATH)")
+    a = sp.Symbol(str(parameter))
+    polys = [sp.expand(sp.sympify(e).xreplace({parameter: a})) for e in list(basis) + list(relations)]
+    polys = [e for e in polys if e.free_symbols & set(gens)]
+    _check_polys(polys, gens + (a,))
+    names = ",".join(map(str, gens))
+    body = ",\n".join(str(sp.expand(sp.fraction(sp.together(e))[0])).replace("**", "^") for e in polys)
+    mp = str(sp.expand(sp.sympify(minimal_polynomial).xreplace({parameter: a}))).replace("**", "^")
+    script = (f'LIB "primdec.lib";\nring r = (0,{a}), ({names}), lp;\nminpoly = {mp};\noption(redSB);\n'
+              f"short = 0;\nideal I = {body};\nlist L = minAssGTZ(I);\nint i; int j;\n"
+              "for (i = 1; i <= size(L); i++) { ideal G = std(L[i]); print(\"COMPONENT\");"
+              " for (j = 1; j <= size(G); j++) { print(G[j]); } kill G; }\nquit;\n")
+    exe = shutil.which("Singular")
+    with tempfile.NamedTemporaryFile("w", suffix=".sing", delete=False) as fh:
+        fh.write(script)
+    run = subprocess.run([exe, "-q", "--no-tty", fh.name], capture_output=True, text=True, timeout=SINGULAR_TIMEOUT)
+    if run.returncode != 0 or "?" in run.stdout:
+        raise RuntimeError(f"Singular failed: {run.stderr.strip() or run.stdout.strip()[:300]}")
+    table = {str(g): g for g in gens}
+    table[str(a)] = parameter
+    pieces, current = [], None
+    for line in run.stdout.splitlines():
+        line = line.strip()
+        if line == "COMPONENT":
+            current = []
+            pieces.append(current)
+        elif line:
+            current.append(sp.expand(sp.parse_expr(line.replace("^", "**"), local_dict=table)))
+    out = []
+    for exprs in pieces:
+        exprs = _sort(_monic(exprs, gens, "lex"), gens, "lex")
+        dim = dimension(exprs, gens, "lex")
+        out.append(Component(tuple(exprs), gens, dim))
+    out.sort(key=lambda c: (-c.dimension, [str(e) for e in c.exprs]))
+    return out
+
+
+def numeric_points(exprs, gens, values=None, tol: float = 1e-7) -> list:
+    """The points of a zero-dimensional lex basis, numerically (complex tuples in ``gens`` order).
+
+    ``values`` substitutes numbers for other symbols first (e.g. the design's generator).
+    The basis is solved from its last variable up (lex bases of zero-dimensional ideals are
+    triangular); a candidate is kept when every element vanishes to ``tol``.
+    """
+    import numpy as np
+    gens = tuple(gens)
+    values = dict(values or {})
+    polys = [sp.expand(sp.sympify(e).subs(values)) for e in exprs]
+    sols = [{}]
+    for k in range(len(gens) - 1, -1, -1):
+        var = gens[k]
+        later = set(gens[k + 1:])
+        mine = [p for p in polys if var in p.free_symbols and p.free_symbols <= later | {var}]
+        new = []
+        for s in sols:
+            cands = None
+            for p in mine:
+                ps = sp.Poly(sp.expand(p.subs(s)), var)
+                coeffs = [complex(c) for c in ps.all_coeffs()]
+                while coeffs and abs(coeffs[0]) < tol:
+                    coeffs.pop(0)
+                if len(coeffs) <= 1:
+                    continue
+                roots = np.roots(coeffs)
+                if cands is None or len(roots) < len(cands):
+                    cands = list(roots)
+            if cands is None:
+                raise ValueError(f"the basis does not fix {var}: not zero-dimensional")
+            for r in cands:
+                t = dict(s)
+                t[var] = complex(r)
+                ok = all(abs(complex(sp.N(p.subs(t)))) < tol * 100 for p in mine)
+                if ok and not any(all(abs(t[v] - u[v]) < 1e-6 for v in t) for u in new):
+                    new.append(t)
+        sols = new
+    return [tuple(s[g] for g in gens) for s in sols]
+
+
+def in_ideal_singular(fs, polys, gens) -> tuple:
+    """Whether each of ``fs`` lies in the ideal of ``polys`` (Singular: normal form modulo a
+    degree-order standard basis is zero).  Algebraic constants are lifted as extra variables
+    (:func:`ppps.numberfield.algebraic_tower`).  Returns ``(list of bool, seconds)``.
+    """
+    gens = tuple(gens)
+    if "singular" not in available_engines():
+        raise RuntimeError("in_ideal_singular needs Singular (no 'Singular' on PATH)")
+    lifted, extras, relations = algebraic_tower([sp.sympify(p) for p in polys] + [sp.sympify(f) for f in fs])
+    polys_l, fs_l = lifted[:len(polys)] + relations, lifted[len(polys):]
+    allg = gens + tuple(e for e in extras if e not in gens)
+    polys_l, _ = _check_polys(polys_l, allg)
+    fmt = lambda e: str(sp.expand(sp.fraction(sp.together(sp.expand(e)))[0])).replace("**", "^")  # noqa: E731
+    script = (f"ring r = 0, ({','.join(map(str, allg))}), dp;\noption(redSB);\n"
+              f"ideal I = {', '.join(fmt(e) for e in polys_l)};\nideal G = std(I);\n"
+              + "".join(f"print(reduce({fmt(f)}, G) == 0);\n" for f in fs_l) + "quit;\n")
+    start = time.perf_counter()
+    exe = shutil.which("Singular")
+    with tempfile.NamedTemporaryFile("w", suffix=".sing", delete=False) as fh:
+        fh.write(script)
+    run = subprocess.run([exe, "-q", "--no-tty", fh.name], capture_output=True, text=True, timeout=SINGULAR_TIMEOUT)
+    if run.returncode != 0 or "?" in run.stdout:
+        raise RuntimeError(f"Singular failed: {run.stderr.strip() or run.stdout.strip()[:300]}")
+    flags = [line.strip() == "1" for line in run.stdout.splitlines() if line.strip()]
+    return flags, time.perf_counter() - start
 
 
 def lift_to_quaternion(component: Component) -> list:

@@ -25,7 +25,7 @@ from .numberfield import STEP_SECONDS, time_budget
 from .groebner import available_engines
 from .selfmotion import self_motion_conditions, self_motion_union
 
-__all__ = ["lowered", "real_components", "self_motion_system", "self_motion_elimination", "self_motion_orientations",
+__all__ = ["lowered", "real_components", "elimination_parameter", "elimination_relations", "self_motion_pieces", "substituted_system", "self_motion_system", "self_motion_elimination", "self_motion_orientations",
            "self_motion_conditions_on_pose"]
 
 
@@ -223,3 +223,82 @@ def self_motion_conditions_on_pose(design: Design, component: int = 0) -> list:
     rows = [sum((sp.nsimplify(rref[i, j]) * sp.Mul(*[v**k for v, k in zip(S.pose, m)])
                  for j, m in enumerate(monomials)), sp.Integer(0)) for i in range(len(pivots))]
     return [sp.expand(r) for r in rows]
+
+
+def elimination_parameter(design: Design, elim: TimedBasis):
+    """The field generator among an elimination basis's variables and its minimal polynomial.
+
+    ``(None, None)`` when the basis has rational coefficients; ``(s, s**2 - 3)`` for
+    sqrt(3) written as ``s``; ``(gammaN, minimal polynomial)`` for the design's generator.
+    """
+    for g in elim.gens:
+        if str(g) == "s":
+            return g, g**2 - 3
+        if g == design.field.generator:
+            return g, design.field.minimal_polynomial
+    return None, None
+
+
+def elimination_relations(design: Design, component: int = 0) -> list:
+    """The polynomials in the extra variables that complete an elimination basis.
+
+    :func:`self_motion_elimination` returns only the elements involving q2, q3, q4; its other
+    variables (the field's generator, and for a component with named roots the tilt X, Y) satisfy
+    these relations: the generator's minimal polynomial and the polynomials defining the tilt.
+    """
+    elim = self_motion_elimination(design, component=component)
+    par, mp = elimination_parameter(design, elim)
+    rel = [mp] if par is not None else []
+    if sp.Symbol("X") in elim.gens:
+        from .selfmotion import _tilt_points
+        kept, _, _ = _tilt_points(design, symbols_only=True)
+        rel = list(kept) + rel
+    return rel
+
+
+def self_motion_pieces(design: Design, component: int = 0, with_unit_norm: bool = True):
+    """The irreducible pieces of the zero set of an elimination basis, over the design's field.
+
+    Rational bases are split by :func:`ppps.groebner.components` (factorizing Groebner bases over
+    Q); bases with the field's generator among their variables by
+    :func:`ppps.groebner.components_over_field` (Singular over the field itself).  Returns
+    ``None`` for a basis that keeps the tilt (X, Y) of components with named roots (that split,
+    over a field of degree six in five variables, exceeds the time budget).
+    """
+    from .groebner import components, components_over_field
+    elim = self_motion_elimination(design, component=component, with_unit_norm=with_unit_norm)
+    par, mp = elimination_parameter(design, elim)
+    if sp.Symbol("X") in elim.gens:
+        return None
+    if par is None:
+        return components(elim.exprs, KEPT)
+    return components_over_field(elim.exprs, KEPT, par, mp)
+
+
+def substituted_system(design: Design, component: int = 0, with_unit_norm: bool = True) -> tuple:
+    """The self-motion system with the actuated joints substituted: ``(polys, gens)``.
+
+    Each constraint equation is ``rho - (function of the pose)`` with coefficient one, so
+    replacing the joints by those functions is exact: a polynomial in q lies in the ideal of
+    :func:`self_motion_system` exactly when it lies in the ideal of these polynomials (the
+    conditions written on the pose and the unit norm; for a component with named roots, the
+    tilt (X, Y) = (R31, R32) with its defining polynomials, as in :func:`self_motion_elimination`).
+    The generators are q1, q2, q3, q4 (and X, Y); algebraic constants are left to
+    :func:`ppps.groebner.groebner_timed`, which lifts them as the elimination does.
+    """
+    require_design(design)
+    comp = _component(design, component)
+    if comp.constants:
+        from .geometry import rotation_matrix
+        from .selfmotion import _tilt_points
+        kept_xy, X, Y = _tilt_points(design, symbols_only=True)
+        R = rotation_matrix(S.quaternion)
+        polys = _conditions_on_pose(design, comp.generators[:1]) + [sp.expand(R[2, 0] - X), sp.expand(R[2, 1] - Y)]
+        polys += list(kept_xy)
+        gens = (S.q1,) + KEPT + (X, Y)
+    else:
+        polys = list(self_motion_conditions_on_pose(design, component))
+        gens = (S.q1,) + KEPT
+    if with_unit_norm:
+        polys.append(unit_norm())
+    return polys, gens
