@@ -2,7 +2,7 @@
 
 SymPy computes every result shown in the book.  This module recomputes the
 heavy steps with FLINT's multivariate polynomials, so that the two engines can
-be compared (tests) and timed against each other (:mod:`ppps.bench`):
+be compared (tests) and timed against each other (:mod:`ppps.book.bench`):
 
 - the resultant elimination of the DKM polynomial (paper, section 2.2);
 - det A of the parallel Jacobian (paper, Eq. (21));

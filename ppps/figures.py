@@ -557,14 +557,16 @@ def self_motion_locus_figure(curves, points, surfaces, *, elev=22, azim=-58):
 # Parallel singularities (paper, section 3, Figure 3).
 # ---------------------------------------------------------------------------
 
-def singularity_surfaces_figure(surfaces, labels, *, resolution=60, elev=22, azim=-58, title=None):
+def singularity_surfaces_figure(surfaces, labels, *, resolution=60, elev=22, azim=-58, title=None, keep=None):
     """The singularity surfaces in (q2, q3, q4) inside the unit ball (regenerates the paper's Figure 3).
 
     Parameters
     ----------
-    surfaces : list of SymPy quadrics in q2, q3, q4 (from ``ppps.singularity_surfaces``)
+    surfaces : list of SymPy polynomials in q2, q3, q4 (from ``ppps.singularity_surfaces``), of any degree
     labels : list of str, one legend entry per surface
     resolution : int, samples per surface parameter
+    keep : optional function mapping points (n, 3) to a boolean mask; points outside it are not drawn
+        (e.g. ``lambda u: ppps.singularity.singular_mask(factors, u)`` to draw only the singular part)
 
     Examples
     --------

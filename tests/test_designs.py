@@ -27,7 +27,7 @@ DESIGNS = {
 
 def _command(template: Path, out: Path, params: dict) -> list:
     cmd = [sys.executable, "-m", "papermill", str(template), str(out), "-k", "python3", "--cwd", str(ROOT / "book"),
-           "--no-progress-bar"]
+           "--no-progress-bar", "--execution-timeout", "600"]
     for k, v in params.items():
         cmd += ["-y", json.dumps({k: v})]
     return cmd
