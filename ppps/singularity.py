@@ -194,13 +194,19 @@ def general_parallel_singularity() -> GeneralSingularity:
     (e**3/4, [q1**2 - q2**2 - q3**2 + q4**2])
     """
     from .geometry import frame_matrix, vertices_in_frames
-    h = sp.sqrt(3) / 2
+    # sqrt(3) as a free variable r3 during the factorization: python-flint's multivariate factoring is
+    # deterministic (SymPy's Wang algorithm, with random evaluation points, can stall on this polynomial)
+    r3 = sp.Symbol("r3")
+    h = r3 / 2
     points = [sp.Matrix([0, 0, 0]), sp.Matrix([-h * EDGE, EDGE / 2, 0]), sp.Matrix([-h * EDGE, -EDGE / 2, 0])]
     frames = [frame_matrix(c, s_) for c, s_ in zip(LAYOUT_COS, LAYOUT_SIN)]
     equations = constraint_equations_from(vertices_in_frames(frames, points))
     A, _ = jacobians_of(equations)
-    det = sp.expand(A.det(method="berkowitz"))
-    constant, pieces = sp.factor_list(det)
+    det_r3 = sp.expand(A.det(method="berkowitz"))
+    constant, pieces = _flint_factor_list(det_r3)
+    constant = sp.sympify(constant).subs(r3, sp.sqrt(3))
+    pieces = [(sp.expand(f.subs(r3, sp.sqrt(3))), m) for f, m in pieces]
+    det = sp.expand(det_r3.subs(r3, sp.sqrt(3)))
     norm = unit_norm() + 1
     const, common, layout = constant, [], sp.Integer(1)
     for f, m in pieces:
@@ -213,7 +219,25 @@ def general_parallel_singularity() -> GeneralSingularity:
         else:
             common.append(_normalized(f))
             const *= sp.Poly(f, *S.quaternion).LC() ** m
-    return GeneralSingularity(det, sp.nsimplify(const), common, sp.expand(layout))
+    # the platform's sqrt(3) belongs to the layout factor (its coefficients are sqrt(3) times trig terms)
+    const, layout = sp.nsimplify(const / sp.sqrt(3)), sp.sqrt(3) * layout
+    return GeneralSingularity(det, const, common, sp.expand(layout))
+
+
+def _flint_factor_list(expr):
+    """(constant, [(factor, multiplicity)]) of a polynomial with rational coefficients, by python-flint."""
+    import flint
+
+    gens = sorted(expr.free_symbols, key=str)
+    ctx = flint.fmpq_mpoly_ctx.get(tuple(str(g) for g in gens), "lex")
+    poly = sp.Poly(expr, *gens)
+    f = ctx.from_dict({m: flint.fmpq(int(c.p), int(c.q)) for m, c in poly.terms()})
+    constant, factors = f.factor()
+
+    def back(p):
+        return sp.Add(*(sp.Rational(int(c.p), int(c.q)) * sp.Mul(*(g**k for g, k in zip(gens, m)))
+                        for m, c in p.to_dict().items()))
+    return sp.Rational(int(constant.p), int(constant.q)), [(back(p), int(k)) for p, k in factors]
 
 
 def _layout_values(design: Design) -> dict:

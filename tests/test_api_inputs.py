@@ -131,9 +131,10 @@ def _same_orientation(a, b, tol=1e-7):
 
 def pose_from_joints(design, joints) -> dict:
     """The pose rebuilt from all nine joints: the vertices through the leg frames, then the rigid motion."""
-    C = [np.array(ppps.leg_frame(design, i).evalf(), dtype=float) @ [joints[f"rho{i}{a}"] for a in "xyz"]
+    K = design.field
+    C = [np.array(K.numeric(ppps.leg_frame(design, i)).evalf(), dtype=float) @ [joints[f"rho{i}{a}"] for a in "xyz"]
          for i in (1, 2, 3)]
-    V = [np.array(v.evalf(), dtype=float).ravel() for v in ppps.platform_points(design)]
+    V = [np.array(K.numeric(v).evalf(), dtype=float).ravel() for v in ppps.platform_points(design)]
     moving = np.column_stack([V[1] - V[0], V[2] - V[0], np.cross(V[1] - V[0], V[2] - V[0])])
     world = np.column_stack([C[1] - C[0], C[2] - C[0], np.cross(C[1] - C[0], C[2] - C[0])])
     R = world @ np.linalg.inv(moving)
