@@ -308,6 +308,12 @@ def groebner_timed(polys, gens, order: str = "lex", engine: str = "sympy", label
             raise ValueError(f"{sorted(map(str, set(extras) & set(gens)))} are reserved for algebraic constants")
         gens = gens + tuple(e for e in extras if e not in gens)
         polys = lifted + relations
+    if engine != "sympy":
+        for p in polys:
+            bad = [c for c in sp.Poly(p, *gens).coeffs() if not c.is_Rational]
+            if bad:
+                raise ValueError(f"the {engine} engine needs rational coefficients (after writing square roots "
+                                 f"and the field generator as variables); {p} has the coefficient {bad[0]}")
     start = time.perf_counter()
     exprs = _ENGINE_FUNCTIONS[engine](polys, gens, order)
     seconds = time.perf_counter() - start

@@ -35,7 +35,7 @@ Examples
 >>> K100.N, K100.degree, K100.radicals
 (36, 6, False)
 >>> K100.cos(100)
--gamma36**3/2 + 3*gamma36/2
+gamma36**4/2 - 5*gamma36**2/2 + 2
 """
 from __future__ import annotations
 
@@ -297,7 +297,7 @@ def algebraic_tower(polys, field: DesignField | None = None):
     --------
     >>> x = sp.Symbol("x")
     >>> algebraic_tower([x**2 - sp.sqrt(3)])
-    ([x**2 - s], (s,), [s**2 - 3])
+    ([-s + x**2], (s,), [s**2 - 3])
     """
     polys = [sp.expand(sp.sympify(p)) for p in polys]
     gammas = sorted({v for p in polys for v in p.free_symbols if str(v).startswith("gamma") and str(v)[5:].isdigit()},

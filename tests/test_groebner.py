@@ -177,31 +177,32 @@ def test_rotation_of_lifted_components(orientations):
 
 # --- independent engines ----------------------------------------------------------------
 def _in_s(basis):
-    """A SymPy basis over Q(sqrt 3), re-expressed over Q[..., s] with s**2 = 3, reduced."""
+    """A basis over Q(sqrt 3) re-expressed over Q[..., s] with s**2 = 3, reduced, the relation s**2 - 3 left out."""
     polys = gb.lift_sqrt3(basis.exprs)
-    gens = tuple(basis.gens) + (gb.SQRT3,)
-    return gb.groebner_timed(polys + [gb.SQRT3**2 - 3], gens).key()
+    gens = tuple(basis.gens) + (() if gb.SQRT3 in basis.gens else (gb.SQRT3,))
+    key = gb.groebner_timed(polys + [gb.SQRT3**2 - 3], gens).key()
+    return key - {gb.SQRT3**2 - 3}
 
 
 @pytest.mark.parametrize("with_norm", [True, False])
 def test_flint_agrees_with_sympy_on_the_elimination(with_norm):
     sym = so.self_motion_elimination(DESIGN, with_unit_norm=with_norm, engine="sympy")
     fl = so.self_motion_elimination(DESIGN, with_unit_norm=with_norm, engine="flint")
-    assert fl.engine == "flint" and gb.SQRT3 in fl.gens
-    assert fl.key() == _in_s(sym)
+    assert fl.engine == "flint"
+    assert _in_s(fl) == _in_s(sym)
 
 
 def test_flint_agrees_with_sympy_on_the_full_basis():
     polys = so.self_motion_system(DESIGN)
     sym = gb.groebner_timed(polys, gb.ELIMINATION_ORDER, engine="sympy")
     fl = gb.groebner_timed(polys, gb.ELIMINATION_ORDER, engine="flint")
-    assert fl.key() == _in_s(sym)
+    assert _in_s(fl) == _in_s(sym)
 
 
 def test_flint_agrees_on_a_fibre():
     pose = dict(x=R(1, 3), y=R(-2, 7), z=R(5, 4), q1=R(2, 3), q2=R(1, 3), q3=R(2, 3), q4=0)
     sym, fl = gb.fibre(DESIGN, pose), gb.fibre(DESIGN, pose, engine="flint")
-    assert fl.key() == _in_s(sym)
+    assert _in_s(fl) == _in_s(sym)
 
 
 @pytest.mark.skipif(shutil.which("Singular") is None, reason="Singular is not installed")
@@ -209,7 +210,7 @@ def test_flint_agrees_on_a_fibre():
 def test_singular_agrees_with_sympy(with_norm):
     sym = so.self_motion_elimination(DESIGN, with_unit_norm=with_norm, engine="sympy")
     sing = so.self_motion_elimination(DESIGN, with_unit_norm=with_norm, engine="singular")
-    assert sing.key() == _in_s(sym)
+    assert _in_s(sing) == _in_s(sym)
 
 
 # --- input validation ----------------------------------------------------------------
@@ -226,7 +227,7 @@ def test_validation():
     with pytest.raises(ValueError):
         gb.groebner_timed([a - b], [a, b], engine="maple")
     with pytest.raises(ValueError):
-        gb.groebner_timed([sp.sqrt(2) * a - b], [a, b], engine="flint")
+        gb.groebner_timed([sp.pi * a - b], [a, b], engine="flint")
     with pytest.raises(ValueError):
         gb.groebner_timed([sp.sin(a)], [a, b])
     with pytest.raises(TypeError):

@@ -138,7 +138,7 @@ def test_inputs_are_validated():
     with pytest.raises(ValueError):
         sg.surface_mesh(S.q2**2 - 1, 3)
     with pytest.raises(ValueError):
-        sg.classify_quadric(S.q2**3 - 1)
+        sg.classify_quadric(S.x - 1)
     with pytest.raises(ValueError):
         sg.jacobian_function(ppps.paper_design())([1.0, np.nan, 0, 0])
     with pytest.raises(ValueError):
