@@ -205,23 +205,16 @@ def _flint_basis(polys, gens, order):
 
 
 def _singular_basis(polys, gens, order):
-    exe = shutil.which("Singular")
-    if not exe:
-        raise RuntimeError("Singular is not installed (no 'Singular' on PATH)")
     names = ",".join(map(str, gens))
     # integer coefficients: Singular reads "g^2/3" as g^(2/3)
     body = ",\n".join(str(sp.expand(sp.fraction(sp.together(sp.expand(p)))[0])).replace("**", "^") for p in polys)
     script = (f"ring r = 0, ({names}), {_ORDERS[order][1]};\noption(redSB);\n"
               f"ideal I = {body};\nideal G = std(I);\n"
               "int i; for (i = 1; i <= size(G); i++) { print(G[i]); }\nquit;\n")
-    with tempfile.NamedTemporaryFile("w", suffix=".sing", delete=False) as fh:
-        fh.write(script)
-    run = subprocess.run([exe, "-q", "--no-tty", fh.name], capture_output=True, text=True, timeout=SINGULAR_TIMEOUT)
-    if run.returncode != 0:
-        raise RuntimeError(f"Singular failed: {run.stderr.strip() or run.stdout.strip()}")
+    stdout = _singular_stdout(script)
     table = {str(g): g for g in gens}
     out = []
-    for line in run.stdout.splitlines():
+    for line in stdout.splitlines():
         line = line.strip()
         if line:
             out.append(sp.expand(sp.parse_expr(line.replace("^", "**"), local_dict=table)))
@@ -253,16 +246,24 @@ def _singular_eliminate(polys, eliminated, kept, label):
     return TimedBasis(exprs, gens, "lex", seconds, "singular", label)
 
 
-def _run_singular(script, gens):
+def _singular_stdout(script: str) -> str:
+    """Run a Singular script; its printed output, or a RuntimeError with Singular's message."""
     exe = shutil.which("Singular")
+    if not exe:
+        raise RuntimeError("Singular is not installed (no 'Singular' on PATH)")
     with tempfile.NamedTemporaryFile("w", suffix=".sing", delete=False) as fh:
         fh.write(script)
     run = subprocess.run([exe, "-q", "--no-tty", fh.name], capture_output=True, text=True, timeout=SINGULAR_TIMEOUT)
     if run.returncode != 0 or "?" in run.stdout:
         raise RuntimeError(f"Singular failed: {run.stderr.strip() or run.stdout.strip()[:300]}")
+    return run.stdout
+
+
+def _run_singular(script, gens):
+    stdout = _singular_stdout(script)
     table = {str(g): g for g in gens}
     return tuple(sp.expand(sp.parse_expr(line.strip().replace("^", "**"), local_dict=table))
-                 for line in run.stdout.splitlines() if line.strip())
+                 for line in stdout.splitlines() if line.strip())
 
 
 _ENGINE_FUNCTIONS = {"sympy": _sympy_basis, "flint": _flint_basis, "singular": _singular_basis}
@@ -756,16 +757,11 @@ def components_over_field(basis, gens, parameter, minimal_polynomial, relations=
               f"short = 0;\nideal I = {body};\nlist L = minAssGTZ(I);\nint i; int j;\n"
               "for (i = 1; i <= size(L); i++) { ideal G = std(L[i]); print(\"COMPONENT\");"
               " for (j = 1; j <= size(G); j++) { print(G[j]); } kill G; }\nquit;\n")
-    exe = shutil.which("Singular")
-    with tempfile.NamedTemporaryFile("w", suffix=".sing", delete=False) as fh:
-        fh.write(script)
-    run = subprocess.run([exe, "-q", "--no-tty", fh.name], capture_output=True, text=True, timeout=SINGULAR_TIMEOUT)
-    if run.returncode != 0 or "?" in run.stdout:
-        raise RuntimeError(f"Singular failed: {run.stderr.strip() or run.stdout.strip()[:300]}")
+    stdout = _singular_stdout(script)
     table = {str(g): g for g in gens}
     table[str(a)] = parameter
     pieces, current = [], None
-    for line in run.stdout.splitlines():
+    for line in stdout.splitlines():
         line = line.strip()
         if line == "COMPONENT":
             current = []
@@ -839,13 +835,8 @@ def in_ideal_singular(fs, polys, gens) -> tuple:
               f"ideal I = {', '.join(fmt(e) for e in polys_l)};\nideal G = std(I);\n"
               + "".join(f"print(reduce({fmt(f)}, G) == 0);\n" for f in fs_l) + "quit;\n")
     start = time.perf_counter()
-    exe = shutil.which("Singular")
-    with tempfile.NamedTemporaryFile("w", suffix=".sing", delete=False) as fh:
-        fh.write(script)
-    run = subprocess.run([exe, "-q", "--no-tty", fh.name], capture_output=True, text=True, timeout=SINGULAR_TIMEOUT)
-    if run.returncode != 0 or "?" in run.stdout:
-        raise RuntimeError(f"Singular failed: {run.stderr.strip() or run.stdout.strip()[:300]}")
-    flags = [line.strip() == "1" for line in run.stdout.splitlines() if line.strip()]
+    stdout = _singular_stdout(script)
+    flags = [line.strip() == "1" for line in stdout.splitlines() if line.strip()]
     return flags, time.perf_counter() - start
 
 

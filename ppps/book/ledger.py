@@ -19,7 +19,7 @@ from pathlib import Path
 
 from .. import __version__
 from ..paper import ITEMS, VERDICTS
-from .record import _escape_markdown, _latex_of
+from .record import _escape_markdown, _latex_of, readable
 
 __all__ = ["collect", "write_pages", "write_results", "ledger_markdown", "RESULTS_SCHEMA",
            "KEY_PACKAGES", "NOT_CHECKED"]
@@ -94,7 +94,7 @@ def _short_evidence(evidence: dict, limit: int = 4, width: int = 90) -> str:
     for k, v in evidence.items():
         text = str(v)
         if len(text) <= width and "\\" not in text:
-            parts.append(f"{k}: {text}")
+            parts.append(f"{k}: {readable(text)}")
         if len(parts) == limit:
             break
     return "; ".join(parts)
@@ -135,7 +135,7 @@ def ledger_markdown(entries: list[dict]) -> str:
             elif e["derived"]:
                 body.append("Derived: too long for this table; see the proof.")
             if not body or kind != "equation":
-                body.insert(0, e["summary"] + ".")
+                body.insert(0, readable(e["summary"]) + ".")
             verdict = f"**{e['verdict']}**" + (f" (constant ${_latex_of(e['constant'])}$)" if e["constant"] not in (None, "1") else "")
             lines += [f"* - {e['location']}", "", f"    {verdict}", "", f"    {_link(e)}", "  - " + body[0]]
             lines += ["", *("    " + b for b in sum(([x, ""] for x in body[1:]), []))] if len(body) > 1 else []
@@ -145,7 +145,7 @@ def ledger_markdown(entries: list[dict]) -> str:
     if remarks:
         for e in remarks:
             ev = _short_evidence(e["evidence"])
-            lines.append(f"- **{e['location']}** ({e['verdict']}): {_escape_markdown(e['remark'] or e['summary'])}"
+            lines.append(f"- **{e['location']}** ({e['verdict']}): {_escape_markdown(readable(e['remark'] or e['summary']))}"
                          + (f" *Evidence:* {_escape_markdown(ev)}." if ev else "") + f" See {_link(e)}.")
     else:
         lines.append("No remark was recorded.")

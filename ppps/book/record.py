@@ -48,6 +48,38 @@ def _escape_markdown(text: str) -> str:
     return "$".join(parts)
 
 
+_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+def readable(text: str) -> str:
+    """A remark or evidence text for a reader: program notation outside ``$...$`` made typographic.
+
+    ``q2**2`` becomes ``q2²``, ``sqrt(3)`` becomes ``√(3)``, a product star a middle dot, the
+    booleans ``True``/``False`` the words yes/no, Python list brackets and quotes are dropped,
+    and bare LaTeX fragments (``q_{1}^{2}``) are put in math mode.
+
+    Examples
+    --------
+    >>> readable("q2**2 + 3*sqrt(3)/4 = 0 is reduced: False; ['p_1', 'p_2']")
+    'q2² + 3·√(3)/4 = 0 is reduced: no; p_1, p_2'
+    """
+    import re
+
+    parts = str(text).split("$")
+    for k in range(0, len(parts), 2):
+        t = parts[k]
+        t = re.sub(r"\*\*\(?(-?\d+)\)?", lambda m: m.group(1).translate(_SUPERSCRIPT), t)
+        t = t.replace("**", "^").replace("sqrt(", "√(")
+        t = re.sub(r"(?<=[\w)])\*(?=[\w(√])", "·", t)
+        t = re.sub(r"\bTrue\b", "yes", t)
+        t = re.sub(r"\bFalse\b", "no", t)
+        t = re.sub(r"\[((?:'[^']*'(?:, )?)+)\]", lambda m: m.group(1).replace("'", ""), t)
+        t = re.sub(r"( *)([A-Za-z0-9(){}_^+\- ]*[_^]\{[^$]*\})",
+                   lambda m: m.group(1) + "$" + m.group(2).strip() + "$", t)
+        parts[k] = t
+    return "$".join(parts)
+
+
 class _Shown:
     """What :func:`verdict` returns: shows one line in the page."""
 
@@ -61,7 +93,7 @@ class _Shown:
         if r.get("constant") is not None:
             text += f" (constant ${_latex_of(r['constant'])}$)"
         if r.get("remark"):
-            text += f". {_escape_markdown(r['remark'])}"
+            text += f". {_escape_markdown(readable(r['remark']))}"
         return text
 
     def __repr__(self):
