@@ -33,7 +33,8 @@ def test_map_formula_is_the_tilt_of_the_self_motion_components():
     rng = np.random.default_rng(3)
     for angles in [(0, 120, -120), (0, 90, -90), (0, 100, -130), (0, 75, -150), (10, 70, -160)]:
         d = ppps.Design(leg_angles_deg=angles, edge=float(rng.choice([1, 1.5, 2])))
-        real = [c for c in atlas.layout_profile(d).components if c.real]
+        # the tilt of each real component, as its profile computes it (the rest of a profile is not needed)
+        real = [atlas._component_profile(d, c, 0) for c in self_motion_conditions(d) if c.real]
         value = float(atlas.layout_tilt(list(angles), float(d.edge)))
         assert real and all(abs(c.r33 - value) < 1e-9 for c in real), (angles, value, [c.r33 for c in real])
     inv = planar_invariants(ppps.paper_design())

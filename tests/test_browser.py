@@ -141,15 +141,15 @@ _MATH_SOURCES = "() => document.querySelectorAll('.math, .MathJax_Preview, span.
 
 
 @pytest.fixture(scope="module")
-def overflow(browser, server):
+def overflow(browser, server, visits):
     """``{width: {page: {"cut": [...], "scroll": [...]}}}`` for every page at every width of WIDTHS.
 
-    The 1280 px layout is also screenshotted by :func:`visits`; the narrower ones are saved here as
-    ``<page>-<width>.png``.
+    The 1280 px layout is measured and screenshotted by :func:`visits` (each page is loaded once at
+    that width); each narrower one is loaded again at its width here and saved as ``<page>-<width>.png``.
     """
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-    out = {}
-    for width in WIDTHS:
+    out = {1280: {name: v["overflow"] for name, v in visits.items()}}
+    for width in (w for w in WIDTHS if w != 1280):
         context = browser.new_context(viewport={"width": width, "height": 900})
         context.set_default_timeout(TIMEOUT_MS)
         context.route("**/*", lambda route: route.continue_() if urlparse(route.request.url).hostname == "127.0.0.1"
@@ -161,8 +161,7 @@ def overflow(browser, server):
             page.wait_for_load_state("networkidle")
             _wait_for_mathjax(page)
             out[width][name] = page.evaluate(_OVERFLOWING)
-            if width != 1280:
-                page.screenshot(path=str(SCREENSHOTS / f"{Path(name).stem}-{width}.png"), full_page=True)
+            page.screenshot(path=str(SCREENSHOTS / f"{Path(name).stem}-{width}.png"), full_page=True)
         context.close()
     return out
 
@@ -176,6 +175,7 @@ def visits(browser, server):
         v = PageVisit(browser, f"{server}/{name}")
         page = v.page
         _wait_for_mathjax(page)
+        overflowing = page.evaluate(_OVERFLOWING)  # at 1280 px, as loaded (code toggles closed)
         # load lazy images: scroll through the whole page
         page.evaluate("async () => { for (let y = 0; y < document.body.scrollHeight; y += 600) "
                       "{ window.scrollTo(0, y); await new Promise(r => setTimeout(r, 30)); } window.scrollTo(0, 0); }")
@@ -189,6 +189,7 @@ def visits(browser, server):
             "mathjax_errors": page.locator("mjx-merror, [data-mjx-error]").count(),
             "text": page.evaluate(_VISIBLE_TEXT),
             "animations": _play_animations(page),
+            "overflow": overflowing,
         }
         page.screenshot(path=str(SCREENSHOTS / f"{Path(name).stem}.png"), full_page=True)
         info["problems"] = list(v.problems)

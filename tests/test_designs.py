@@ -3,7 +3,9 @@
 The designs: the U-shaped layout (0, 90, -90), a layout whose angles are not multiples of
 15 degrees (0, 100, -130), the Delta rotated by 15 degrees (15, 135, -105) and a T-like layout
 (0, 90, 180) with edge 1.5.  Each run must finish; its own checks are the notebook's asserts.
-The notebooks are executed two at a time, each in its own process, into a temporary folder.
+The notebooks are executed two at a time, each in its own process, into a temporary folder; the
+results that hold for every layout are read from the driver's folder of shared results
+(:mod:`ppps.memo`), as the book's own runs read them.
 
 The runs take fewer samples than the book's (:data:`SAMPLING`): random test points, map and surface
 grids, postures and animation frames.  Every cell still runs and every check still holds for each
@@ -19,6 +21,8 @@ from pathlib import Path
 import pytest
 
 from ppps.book import ROOT
+from ppps.book.driver import CACHE
+from ppps.memo import SHARED_RESULTS_VARIABLE
 
 pytestmark = pytest.mark.book
 
@@ -62,7 +66,10 @@ def executed(tmp_path_factory):
     out_dir = tmp_path_factory.mktemp("designs")
     jobs = [(c, d) for d in DESIGNS for c in CHAPTERS]
     results, running = {}, []
-    env = dict(os.environ, PYTHONPATH=str(ROOT), MPLBACKEND="module://matplotlib_inline.backend_inline")
+    # the layout-independent results (the general det A, the layout theorems, ...) from the folder the
+    # driver keeps them in: keyed by the mathematics' sources, the same result whichever run computes it
+    env = dict(os.environ, PYTHONPATH=str(ROOT), MPLBACKEND="module://matplotlib_inline.backend_inline",
+               **{SHARED_RESULTS_VARIABLE: str(CACHE / "shared-results")})
     while jobs or running:
         while jobs and len(running) < 2:
             chapter, design = jobs.pop(0)

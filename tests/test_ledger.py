@@ -1,5 +1,6 @@
 """The verification ledger, results.json, the reproducibility appendix and the citation files."""
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -121,3 +122,10 @@ def test_verdict_definitions_are_complete_and_shown_in_the_introduction(book):
     intro = (HTML / "intro.html").read_text()
     for v in VERDICTS:
         assert f"ppps-verdict-{v.replace(' ', '-')}" in intro, v
+
+
+def test_a_remark_shared_by_several_items_is_printed_once(book):
+    text = ledger.ledger_markdown(ledger.collect(load_plan()))
+    remarks = re.findall(r"^\*(?:Remark|Slip):\* (.+)$", text, re.M)
+    repeated = sorted({r for r in remarks if remarks.count(r) > 1 and not r.startswith("the same as for")})
+    assert remarks and repeated == [], f"printed more than once: {repeated}"

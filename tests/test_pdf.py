@@ -197,6 +197,12 @@ def test_chapters_and_figures_are_numbered(text):
     assert re.search(r"Figure 1\.1 ", flat) and re.search(r"Figure 3\.1 ", flat), "figure numbers missing"
 
 
+def test_no_permalink_sign_is_printed(text):
+    """The '#' that follows each heading and caption on screen (a permalink) is not printed."""
+    lines = [ln for ln in text.splitlines() if ln.rstrip().endswith("#")]
+    assert lines == [], f"{len(lines)} printed line(s) end with the permalink sign: {lines[:5]}"
+
+
 def test_title_page_states_version_commit_and_date(pages):
     facts = book_facts()
     first = _flat(pages[0])

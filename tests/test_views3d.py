@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import io
 import re
+import time
 
 import pytest
 
@@ -34,6 +35,26 @@ def _colours(png: bytes) -> tuple[int, float]:
     return len(set(px)), sum(1 for p in px if sum(p) < 720) / len(px)
 
 
+#: How long a view may take to draw or to move on a busy machine: conditions are polled up to this.
+LIMIT_S = 30.0
+#: A drawn WebGL canvas shows at least this many colours and this share of non-white pixels.
+DRAWN = (20, 0.02)
+
+
+def _poll(page, probe, done, limit_s=LIMIT_S):
+    """``probe()`` again and again (every 100 ms, up to ``limit_s``) until ``done(value)``; the last value."""
+    deadline = time.monotonic() + limit_s
+    value = probe()
+    while not done(value) and time.monotonic() < deadline:
+        page.wait_for_timeout(100)
+        value = probe()
+    return value
+
+
+def _drawn(colours) -> bool:
+    return colours[0] >= DRAWN[0] and colours[1] >= DRAWN[1]
+
+
 @pytest.fixture(scope="module")
 def drawn(browser, server, built_book):  # noqa: F811
     out = {}
@@ -42,15 +63,14 @@ def drawn(browser, server, built_book):  # noqa: F811
         page = v.page
         page.wait_for_function("() => [...document.querySelectorAll('.ppps-view3d .plotly-graph-div')]"
                                ".every(d => d.querySelector('canvas'))")
-        page.wait_for_timeout(500)
         views = []
         for view in page.locator(".ppps-view3d").all():
             view.scroll_into_view_if_needed()
-            page.wait_for_timeout(300)
             canvas = view.locator(".gl-container canvas").first
+            # WebGL draws after the canvas exists: wait until the canvas shows content (or the limit)
+            colours = _poll(page, lambda: _colours(canvas.screenshot()), _drawn)
             views.append({"name": view.get_attribute("data-view"), "canvases": view.locator("canvas").count(),
-                          "colours": _colours(canvas.screenshot()), "svg": view.locator(".main-svg").count(),
-                          "element": view})
+                          "colours": colours, "svg": view.locator(".main-svg").count(), "element": view})
         scripts = page.evaluate("() => [...document.scripts].map(s => s.getAttribute('src')).filter(s => s)")
         problems = list(v.problems)  # on loading and drawing (plotly reports an interrupted animation as an error)
         moved = None
@@ -58,10 +78,10 @@ def drawn(browser, server, built_book):  # noqa: F811
         if robot:
             el = robot[0]["element"].locator(".gl-container canvas").first
             before = el.screenshot()
+            # Plotly.animate's promise resolves once the frame is drawn; then poll for the changed picture
             page.evaluate("(id) => Plotly.animate(id, ['f6'], {mode: 'immediate', frame: {duration: 0, redraw: true},"
                           " transition: {duration: 0}})", f"ppps-view-{robot[0]['name']}")
-            page.wait_for_timeout(800)
-            moved = el.screenshot() != before
+            moved = _poll(page, lambda: el.screenshot() != before, bool)
         for w in views:
             w.pop("element")
         out[name] = {"views": views, "scripts": scripts, "moved": moved, "problems": problems,
@@ -82,7 +102,7 @@ def test_every_view_draws(drawn):
     for page, info in drawn.items():
         for w in info["views"]:
             n_colours, inked = w["colours"]
-            if w["canvases"] == 0 or w["svg"] == 0 or n_colours < 20 or inked < 0.02:
+            if w["canvases"] == 0 or w["svg"] == 0 or not _drawn((n_colours, inked)):
                 bad[f"{page}:{w['name']}"] = w
     assert bad == {}, f"views that did not draw: {bad}"
 

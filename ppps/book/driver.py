@@ -85,13 +85,15 @@ def _environment_digest() -> str:
 
 
 #: the modules of this subpackage that the chapters import (the rest is build tooling)
-NOTEBOOK_MODULES = ("params.py", "record.py")
+NOTEBOOK_MODULES = ("params.py", "record.py", "atlas_records.py")
 
 
 def notebook_sources() -> list[Path]:
-    """The ``ppps`` sources a chapter can depend on: the mathematics, parameter checks and records."""
+    """The ``ppps`` sources a chapter can depend on: the mathematics, parameter checks, records, and the
+    chapters' wording (:mod:`ppps.book.chapters`)."""
     pkg = ROOT / "ppps"
-    return sorted(pkg.glob("*.py")) + [pkg / "book" / name for name in NOTEBOOK_MODULES]
+    return (sorted(pkg.glob("*.py")) + [pkg / "book" / name for name in NOTEBOOK_MODULES]
+            + sorted((pkg / "book" / "chapters").glob("*.py")))
 
 
 def cache_key(run: Run) -> str:

@@ -238,9 +238,12 @@ def verdict_definitions_markdown(entries: list[dict] | None = None) -> str:
     return "\n".join(lines)
 
 
-def _row(e) -> list[str]:
+def _row(e, said: dict | None = None) -> list[str]:
     """One ledger row (a block of the column's width): the item, its verdict and proof; the claim,
-    the printed and derived forms, the reason and the remark."""
+    the printed and derived forms, the reason and the remark.
+
+    ``said`` maps each remark already printed to the item that printed it (filled in here): a remark
+    shared by several items is printed at the first, and the others link to it."""
     constant = f" with $c = {_latex_of(e['constant'])}$" if e["constant"] not in (None, "1") else ""
     lines = [f"::::{{container}} ppps-ledger-row {verdict_class(e['verdict'])}", f"({ledger_label(e['id'])})=",
              f"**{e['location']}** {_badge(e['verdict'])}{constant}{_input_badge(e)} · {_link(e)}", "",
@@ -251,8 +254,12 @@ def _row(e) -> list[str]:
         lines += ["Derived:", ""] + _display(e["derived"], "")
     lines += [f"*Why:* {_escape_markdown(readable(_reason(e)))}", ""]
     if e["remark"] and readable(_reason(e)).rstrip(".") != readable(e["remark"]).strip().rstrip("."):
-        lines += [f"*{'Slip' if e['verdict'] == 'holds with a remark' else 'Remark'}:* "
-                  f"{_escape_markdown(readable(e['remark']))}", ""]
+        said = {} if said is None else said
+        kind = "Slip" if e["verdict"] == "holds with a remark" else "Remark"
+        first = said.setdefault(e["remark"], e)
+        text = (_escape_markdown(readable(e["remark"])) if first is e
+                else f"the same as for {{ref}}`{first['location']} <{ledger_label(first['id'])}>` above.")
+        lines += [f"*{kind}:* {text}", ""]
     return lines + ["::::", ""]
 
 
@@ -274,10 +281,11 @@ def ledger_markdown(entries: list[dict]) -> str:
         "",
         verdict_definitions_markdown(entries),
     ]
+    said: dict = {}
     for kind, title in (("equation", "Equations"), ("figure", "Figures"), ("claim", "Claims made in the text")):
         lines += [f"## {title}", ""]
         for e in (x for x in entries if x["kind"] == kind):
-            lines += _row(e)
+            lines += _row(e, said)
     lines += ["(verification-out-of-scope)=", "## Not judged: statements about other work", "",
               f"The paper also makes {len(OUT_OF_SCOPE)} statements that this ledger does not judge, each for the "
               "reason given; with them, every claim of the paper is listed on this page.", ""]

@@ -39,7 +39,8 @@ __all__ = ["SOURCES", "GENERATED", "PACKAGE", "EPOCH", "wheel_name", "sdist_name
 PACKAGE = ROOT / "_build" / "package"
 #: the files of the source distribution, as globs relative to the repository's root
 SOURCES = ("pyproject.toml", "README.md", "LICENSE", "CITATION.cff", ".zenodo.json", "Makefile", "_config.yml",
-           "environment.txt", "binder/*", "ppps/*.py", "ppps/book/*.py", "ppps/book/*.json", "ppps/book/assets/*",
+           "environment.txt", "binder/*", "ppps/*.py", "ppps/book/*.py", "ppps/book/chapters/*.py",
+           "ppps/book/*.json", "ppps/book/assets/*",
            "notebooks/*.ipynb", "book/*.md", "book/*.rst", "book/*.yml", "book/*.bib", "book/_static/*")
 #: files matched by :data:`SOURCES` that the build writes (pages generated from the records, the toc)
 GENERATED = ("book/_toc.yml", "book/verification.md", "book/key-results.md", "book/reproducibility.md")

@@ -196,6 +196,8 @@ _PREPARE = r"""(facts) => {
     #jb-print-docs-body { display: none !important; }
     @page { size: A4; }`;
   document.head.appendChild(style);
+  // the permalink signs (a.headerlink: '#' after headings and captions) are for the screen only
+  document.querySelectorAll('a.headerlink').forEach(a => a.remove());
   // hidden code cells stay closed; every figure image is loaded before printing
   document.querySelectorAll('details').forEach(d => { d.open = false; });
   return {chapters: chapters.length, left_out: left,
