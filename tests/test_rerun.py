@@ -86,12 +86,34 @@ def chapter_box(served):
 
 
 @pytest.fixture(scope="session")
-def reader_venv(reader_environment, chapter_box, served, tools):
-    """The reader's venv: the box's commands, with the served environment.txt and the served wheel."""
+def setup_block(served):
+    """The setup commands, given once in the reproducibility appendix (every rerun box links to them)."""
+    page = BeautifulSoup(fetch(f"{served}/reproducibility.html").decode(), "html.parser")
+    section = page.find(id=rerun.SETUP_LABEL)
+    assert section is not None, f"the appendix has no section #{rerun.SETUP_LABEL}"
+    found = [div for div in section.find_all("div", class_="ppps-rerun-setup")]
+    assert len(found) == 1, f"{len(found)} setup blocks in the appendix's section #{rerun.SETUP_LABEL}"
+    return found[0].find("pre").get_text()
+
+
+def test_every_box_links_the_setup_once_and_does_not_repeat_it(built_book):
+    """The install commands stand once, in the appendix; each page's box links to them."""
+    pages = [p for p in sorted(HTML.glob("*.html")) if _BOX_START in p.read_text(encoding="utf-8")]
+    assert len(pages) > 5, pages
+    for page in pages:
+        box = rerun_box(page.read_text(encoding="utf-8"))
+        assert "setup" not in blocks(box), f"{page.name}: the box repeats the setup commands"
+        links = [a["href"] for a in box.find_all("a", href=True)]
+        assert any(h.endswith(f"reproducibility.html#{rerun.SETUP_LABEL}") for h in links), f"{page.name}: {links}"
+
+
+@pytest.fixture(scope="session")
+def reader_venv(reader_environment, chapter_box, setup_block, served, tools):
+    """The reader's venv: the appendix's setup commands, with the served environment.txt and the served wheel."""
     folder, script = reader_environment
-    setup = blocks(chapter_box)["setup"].strip().splitlines()
+    setup = setup_block.strip().splitlines()
     assert setup == [rerun.shell(c) for c in rerun.setup_commands()], setup
-    assert script.splitlines() == setup[:2], "the environment was made by other commands than the box's"
+    assert script.splitlines() == setup[:2], "the environment was made by other commands than the appendix's"
     assert fetch(f"{served}/environment.txt") == (folder / "environment.txt").read_bytes(), \
         "the served environment.txt is not the file the environment was made from"
     wheel = next(h for h in downloads_of_the_site_route(chapter_box) if h.endswith(".whl"))
@@ -375,8 +397,11 @@ def test_atlas_csv_loads_with_numeric_columns_and_the_values_of_results_json(bui
         assert pd.api.types.is_numeric_dtype(csv[col]) and not pd.api.types.is_bool_dtype(csv[col]), (col, csv[col].dtype)
     for col in ("dkm_degree", "home_isolated_modes", "self_motion_components", "det_a_factors"):
         assert pd.api.types.is_integer_dtype(csv[col]), col
-    for col in ("home_on_self_motion", "home_pose_singular"):
+    for col in ("home_on_self_motion", "home_pose_singular", "dkm_by_square_roots", "self_motion_reachable",
+                "non_singular_mode_change"):
         assert pd.api.types.is_bool_dtype(csv[col]), (col, csv[col].dtype)
+    for col in ("aspects", "home_pose_aspect"):
+        assert pd.api.types.is_integer_dtype(csv[col]), (col, csv[col].dtype)
     for col in ("design", "platform_along_self_motion", "motion", "surface_types"):
         assert pd.api.types.is_string_dtype(csv[col]) or csv[col].dtype == object, col
     atlas = json.loads((HTML / "results.json").read_text())["atlas"]
@@ -401,6 +426,13 @@ def test_atlas_csv_loads_with_numeric_columns_and_the_values_of_results_json(bui
         assert row["surface_types"] == "; ".join(s["type"] for s in a["surfaces"])
         assert row["home_pose_singular"] == a["home_singular"]
         assert set(row["platform_along_self_motion"].split(", ")) == ({c["branch"] for c in real} or {"none"})
+        # the findings beyond the paper: mechanism, DKM structure, aspects and reachability
+        assert row["mechanism"] == a["mechanism"]["id"], a["name"]
+        assert (row["dkm_galois_group"], row["dkm_by_square_roots"]) == (
+            a["dkm_structure"]["system_group"], a["dkm_structure"]["square_roots"]), a["name"]
+        asp = a["aspects"]
+        assert (row["aspects"], row["home_pose_aspect"], row["self_motion_reachable"], row["non_singular_mode_change"]) \
+            == (asp["count"], asp["home_aspect"], asp["reachable"], asp["non_singular_assembly_mode_change"]), a["name"]
 
 
 def test_results_json_is_valid_against_its_published_schema_and_linked(built_book):

@@ -395,6 +395,15 @@ CSV_COLUMNS = {
     "platform_along_self_motion": "text: the platform's posture along the real self-motions",
     "motion": "text: the planar motion along the real self-motions",
     "surface_types": "text: the types of those surfaces, in order",
+    "mechanism": "the mechanism's name, from the gaps between the passive axes' directions (designs that are one "
+                 "robot share it)",
+    "dkm_galois_group": "the Galois group of the DKM polynomial at generic actuated values (empty: not computed)",
+    "dkm_by_square_roots": "whether the direct kinematics is solved by square roots (empty: not computed)",
+    "aspects": "the number of aspects (empty: not computed)",
+    "home_pose_aspect": "the aspect that holds the pose of Figure 1 (empty: not computed)",
+    "self_motion_reachable": "whether a real self-motion is reached from the working mode of Figure 1 without "
+                             "crossing a parallel singularity (empty: not computed)",
+    "non_singular_mode_change": "whether two assembly modes of one actuation lie in one aspect (empty: not computed)",
 }
 
 
@@ -425,7 +434,20 @@ def csv_row(p: dict) -> dict:
         "platform_along_self_motion": ", ".join(sorted({c["branch"] for c in real})) or "none",
         "motion": "; ".join(sorted({c["motion"] for c in real if c["motion"]})) or "none",
         "surface_types": "; ".join(s["type"] for s in p["surfaces"]),
+        **_findings_cells(p),
     }
+
+
+def _findings_cells(p: dict) -> dict:
+    """The cells of the findings beyond the paper (mechanism, DKM structure, aspects); None where the profile
+    does not hold them."""
+    m, st, a = _mechanism_entry(p.get("mechanism")), _dkm_entry(p.get("dkm_structure")), _aspects_entry(p.get("aspects"))
+    return {"mechanism": m["id"] if m else None,
+            "dkm_galois_group": st["system_group"] if st else None,
+            "dkm_by_square_roots": st["square_roots"] if st else None,
+            "aspects": a["count"] if a else None, "home_pose_aspect": a["home_aspect"] if a else None,
+            "self_motion_reachable": a["reachable"] if a else None,
+            "non_singular_mode_change": a["non_singular_assembly_mode_change"] if a else None}
 
 
 def csv_frame(profiles: list[dict]):

@@ -468,15 +468,17 @@ def _rerunning_lines(runs) -> list[str]:
         home = f" The study is developed in its repository, <{repository_url()}>, its development home; nothing here needs it."
     except (OSError, ValueError):
         home = ""
-    lines = ["## Rerunning", "",
+    lines = [f"({rerun.SETUP_LABEL})=", "## Rerunning", "",
              "Each page ends with a box, *Rerun this page*, that gives its commands, its parameters with what each "
              "one means and accepts, and its downloads. They need only what this site serves, or only the archive "
              f"of the book (`{archive_name()}.zip`, made by `make dist`): the pinned environment "
              '<a href="environment.txt">environment.txt</a>, the study\'s package '
              f'<a href="{wheel_name()}">{wheel_name()}</a> (its source distribution: '
              f'<a href="{sdist_name()}">{sdist_name()}</a>), and each page\'s template and parameters file.' + home,
-             "", "In the folder of the downloads, or in the unpacked archive, with Python 3.11 and Debian's `singular` package:",
-             "", "```bash"] + [rerun.shell(c) for c in rerun.setup_commands()] + ["```", "",
+             "", "Set up the folder of the downloads, or the unpacked archive, once: with Python 3.11 (and Debian's "
+             "`singular` package, which some computations use), create a virtual environment, install the pinned "
+             "packages, then ppps from the wheel. The folder then serves every page:",
+             "", "```{code-block} bash", ":class: ppps-rerun-setup", ""] + [rerun.shell(c) for c in rerun.setup_commands()] + ["```", "",
              f"Then, in the folder of the downloads, papermill executes a page's template with its parameters file and, "
              f"here, one parameter changed (the page {{doc}}`{first.output}` with another seed); its verdicts are written "
              f"to `{env[rerun.RECORD_FILE]}`:", "",

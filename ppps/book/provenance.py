@@ -264,6 +264,14 @@ def _commands(lines: list[str], kind: str) -> nodes.literal_block:
     return nodes.literal_block(text, text, language="bash", classes=[f"ppps-rerun-{kind}"])
 
 
+def _setup_link() -> addnodes.pending_xref:
+    """A reference to the appendix's setup commands (:data:`ppps.book.rerun.SETUP_LABEL`), resolved by Sphinx."""
+    from .rerun import SETUP_LABEL
+
+    return addnodes.pending_xref("", nodes.inline("", "Reproducibility appendix"), refdomain="std", reftype="ref",
+                                 reftarget=SETUP_LABEL, refexplicit=True, refwarn=True)
+
+
 def _paragraph(*parts) -> nodes.paragraph:
     p = nodes.paragraph()
     for part in parts:
@@ -323,9 +331,8 @@ def _rerun_box(app, docname: str, source: Path) -> nodes.container | None:
         _site_file(sdist_name(), docname), "), this page's template ",
         _download(template.name, book_rel(template), docname), " and its parameters ",
         _download(rerun.parameter_file_name(run), book_rel(rerun.parameter_file(run)), docname),
-        " into one folder. There, with Python 3.11 (and Debian's singular package, which some computations use), "
-        "create the environment and install ppps:")
-    details += _commands([rerun.shell(c) for c in rerun.setup_commands()], "setup")
+        " into one folder, and set it up once, with the three commands of the ", _setup_link(),
+        " (a virtual environment for Python 3.11, the pinned packages, then ppps from the wheel).")
     env, argv = rerun.papermill_command(run)
     if run.atlas == "profile":
         written = [" with its profile in ", nodes.literal("", env[rerun.PROFILE_FILE]), " (its entry of the list atlas "
@@ -335,7 +342,7 @@ def _rerun_box(app, docname: str, source: Path) -> nodes.container | None:
                    _site_file("results.json", docname), ")"]
     else:
         written = [" with its records in ", nodes.literal("", env[rerun.RECORD_FILE])]
-    details += _paragraph("then execute the page as published, into ", nodes.literal("", argv[2]), *written, ":")
+    details += _paragraph("There, execute the page as published, into ", nodes.literal("", argv[2]), *written, ":")
     details += _commands([rerun.shell(argv, env)], "page")
     if run.atlas == "summary":
         details += _paragraph("This page reads the records of the design pages: rerun them first in the same folder "
@@ -352,8 +359,8 @@ def _rerun_box(app, docname: str, source: Path) -> nodes.container | None:
     details += _table(["parameter", "this page", "meaning", "type", "accepted values"], rerun.parameter_rows(run),
                       ["ppps-rerun-parameters"], [16, 16, 30, 16, 22])
     details += _paragraph(
-        "From the archive ", nodes.literal("", f"{archive_name()}.zip"), " (made by make dist): unzip it and run the "
-        "three commands above in its folder, which holds the same files. Its folder ",
+        "From the archive ", nodes.literal("", f"{archive_name()}.zip"), " (made by make dist): unzip it and set up "
+        "its folder, which holds the same files, in the same way. Its folder ",
         nodes.literal("", rerun.SOURCE + "/"), " holds the study's sources, where the build driver executes this page; "
         "with ", nodes.literal("", "--no-html"), " it only executes, without it it also rebuilds the book, which needs "
         "every page executed first (", nodes.literal("", f"../{rerun.VENV}/bin/python -m ppps.book"), "):")

@@ -33,7 +33,7 @@ from .atlas_records import PROFILE_FILE_VARIABLE as PROFILE_FILE
 from .plan import BOOK, PlanError, Run, check_variant_name
 from .record import RECORD_FILE_VARIABLE as RECORD_FILE
 
-__all__ = ["VENV", "PYTHON", "SOURCE", "shell", "parameter_file_name", "parameter_file", "parameters_yaml",
+__all__ = ["VENV", "PYTHON", "SOURCE", "SETUP_LABEL", "shell", "parameter_file_name", "parameter_file", "parameters_yaml",
            "write_parameter_files", "setup_commands", "papermill_command", "papermill_options", "example_change",
            "driver_command", "variant_example", "variant_command", "parameter_rows", "archive_name", "ARCHIVE",
            "site_example", "archive_example", "write_examples"]
@@ -44,6 +44,9 @@ VENV = "venv"
 PYTHON = "python3.11"
 #: the archive's folder holding the study's sources (the source distribution, unpacked)
 SOURCE = "source"
+#: The label of the reproducibility appendix's section "Rerunning", which gives the setup commands once
+#: for every page (each page's box links to it).
+SETUP_LABEL = "rerunning"
 PARAMETER_FILES = BOOK / "_generated" / "parameters"
 
 
