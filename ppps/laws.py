@@ -25,7 +25,7 @@ part of the rotation is v -> mu v + eta conj(v) with mu = (q1 + i q4)^2, eta = (
     K_1 = sum lambda_i nu_i conj(v_i),   K_2 = sum lambda_i nu_i v_i,   d = sum lambda_i rho_iy
 
 (:func:`ppps.selfmotion.planar_invariants` for one design).  z_i = e^{2 i theta_i} is the passive axis
-of leg i as a line, epsilon = e^{2 pi i / 3}, Lambda = lambda_1 lambda_2 lambda_3 and
+of leg i as a line, zeta_3 = e^{2 pi i / 3}, Lambda = lambda_1 lambda_2 lambda_3 and
 Sigma = lambda_1^2 + lambda_2^2 + lambda_3^2.
 """
 from __future__ import annotations
@@ -471,13 +471,13 @@ def tilt_derivation() -> Derivation:
     ok = _rational_zero(2 * x / (1 + x**2) - (_K2**2 - _K1**2) / (_K1**2 + _K2**2))
     moduli = invariant_moduli()
     ok &= moduli.holds
-    Lam, Sig = sp.Symbol(r"\Lambda"), sp.Symbol(r"\Sigma")
+    Lam, Sig = sp.Symbol(r"\Lambda"), sp.Symbol(r"|\lambda|^{2}")
     law = -2 * sp.sqrt(3) * Lam / Sig
     steps.append(_step(
         "the tilt in the leg directions",
-        r"With $|K_1|^2 + |K_2|^2 = e^2\Sigma$ and $|K_1|^2 - |K_2|^2 = 2\sqrt3\, e^2 \Lambda$ "
+        r"With $|K_1|^2 + |K_2|^2 = e^2|\lambda|^2$ and $|K_1|^2 - |K_2|^2 = 2\sqrt3\, e^2 \Lambda$ "
         r"(:func:`invariant_moduli`), where $\Lambda = \lambda_1\lambda_2\lambda_3$ and "
-        r"$\Sigma = \lambda_1^2 + \lambda_2^2 + \lambda_3^2$, the tilt depends on the leg directions only, "
+        r"$|\lambda|^2 = \lambda_1^2 + \lambda_2^2 + \lambda_3^2$, the tilt depends on the leg directions only, "
         r"not on the edge:",
         r"\frac{2 R_{33}}{1 + R_{33}^2} = \frac{|K_2|^2 - |K_1|^2}{|K_1|^2 + |K_2|^2} = "
         r"-\frac{2\sqrt3\,\lambda_1\lambda_2\lambda_3}{\lambda_1^2 + \lambda_2^2 + \lambda_3^2}", ok,
@@ -560,9 +560,9 @@ def invariant_moduli() -> Derivation:
     steps.append(_step(
         "the discrete Fourier coefficients of the axes",
         r"$|K_1|$ and $|K_2|$ are, up to $e/2$, the moduli of the two non-trivial discrete Fourier "
-        r"coefficients of the three axes $z_i$ ($\varepsilon = e^{2\pi i/3}$):",
-        r"2|K_1| = e\,\big|z_1 + \varepsilon z_2 + \varepsilon^2 z_3\big|, \qquad "
-        r"2|K_2| = e\,\big|z_1 + \varepsilon^2 z_2 + \varepsilon z_3\big|", ok,
+        r"coefficients of the three axes $z_i$ ($\zeta_3 = e^{2\pi i/3}$, a primitive cube root of unity):",
+        r"2|K_1| = e\,\big|z_1 + \zeta_3 z_2 + \zeta_3^2 z_3\big|, \qquad "
+        r"2|K_2| = e\,\big|z_1 + \zeta_3^2 z_2 + \zeta_3 z_3\big|", ok,
         r"reduction modulo $c_i^2 + s_i^2 = 1$"))
     Sig = sp.expand(sum(l**2 for l in G.lam))
     Lam = sp.expand(G.lam[0] * G.lam[1] * G.lam[2])
@@ -1198,12 +1198,12 @@ def cardanic_proof() -> Derivation:
     The robot's part: on a fibre the heights fix the third row of R, so R = Rz(phi) R0 and the plan
     view of the platform moves rigidly in the plane; each vertex's plan view stays on its passive
     axis.  The plane's part, for two vertices on two non-parallel axes through O (directions u_j, u_k,
-    sin(theta_k - theta_j) = D ≠ 0), with delta = A' - B' the plan view of the edge between them in the
+    sin(theta_k - theta_j) = D ≠ 0), with Delta = A' - B' the plan view of the edge between them in the
     moving plane: every point X' of the moving plane moves as
 
-        X(phi) = O + e^{i phi} (X' - M') + beta e^{-i phi},   ‖beta‖ = r = ‖delta‖ / (2 ‖D‖),
+        X(phi) = O + e^{i phi} (X' - M') + Xi e^{-i phi},   ‖Xi‖ = r = ‖Delta‖ / (2 ‖D‖),
 
-    which is the Cardanic motion: the pole is I = O + 2 beta e^{-i phi}, the fixed centrode the circle
+    which is the Cardanic motion: the pole is I = O + 2 Xi e^{-i phi}, the fixed centrode the circle
     of radius 2r about O, the moving centrode the circle of radius r about M' (through the plan views
     of the vertices), rolling inside it; the points of that circle move on diameters of the fixed one
     (elliptic trammel), the others on ellipses.  Each identity is checked by expansion or by reduction
@@ -1212,7 +1212,7 @@ def cardanic_proof() -> Derivation:
     Returns
     -------
     Derivation
-        ``data``: ``M`` (D M' in the moving plane), ``beta`` (D beta), the symbols.
+        ``data``: ``M`` (D M' in the moving plane), ``beta`` (D Xi), the symbols.
 
     Examples
     --------
@@ -1282,10 +1282,10 @@ def cardanic_proof() -> Derivation:
     steps.append(_step(
         "the two vertices",
         r"Write the plan views of $C_j, C_k$ as $A = O + a u_j$ and $B = O + b u_k$. Since "
-        r"$A - B = \mathrm{Rot}(\varphi)\,\delta$ with $\delta$ the (constant) plan view of $C_j - C_k$ in the "
+        r"$A - B = \mathrm{Rot}(\varphi)\,\Delta$ with $\Delta$ the (constant) plan view of $C_j - C_k$ in the "
         r"moving plane, $a$ and $b$ are fixed by $\varphi$:",
-        r"a = \frac{(\mathrm{Rot}(\varphi)\delta) \times u_k}{D}, \quad b = \frac{(\mathrm{Rot}(\varphi)\delta) "
-        r"\times u_j}{D}, \quad a u_j - b u_k = \mathrm{Rot}(\varphi)\,\delta", ok, "expansion"))
+        r"a = \frac{(\mathrm{Rot}(\varphi)\Delta) \times u_k}{D}, \quad b = \frac{(\mathrm{Rot}(\varphi)\Delta) "
+        r"\times u_j}{D}, \quad a u_j - b u_k = \mathrm{Rot}(\varphi)\,\Delta", ok, "expansion"))
     # closed form: X = O + a u_j + Rot (X' - A')
     XD = D * O + aD * uj + D * (Rot * (Xp - Ap))
     MD = D * (Ap - delta / 2) - cosD / 2 * (J * delta)            # D M'
@@ -1297,22 +1297,22 @@ def cardanic_proof() -> Derivation:
     steps.append(_step(
         "the closed form of the motion",
         r"Every point $X'$ of the moving plane moves as a sum of two opposite rotations, with "
-        r"$M' = \frac{A' + B'}{2} - \frac{\cot(\theta_k - \theta_j)}{2} J\delta$ and "
-        r"$\beta = \frac{u_j u_k \bar\delta}{2iD}$ (complex form, $J$ the quarter turn):",
-        r"X(\varphi) = O + e^{i\varphi}(X' - M') + \beta\, e^{-i\varphi}", ok,
+        r"$M' = \frac{A' + B'}{2} - \frac{\cot(\theta_k - \theta_j)}{2} J\Delta$ and "
+        r"$\Xi = \frac{u_j u_k \bar\Delta}{2iD}$ (complex form, $J$ the quarter turn):",
+        r"X(\varphi) = O + e^{i\varphi}(X' - M') + \Xi\, e^{-i\varphi}", ok,
         "expansion; reduction modulo the circle relations of $u_j, u_k, e^{i\\varphi}$"))
     ok = _zero(4 * _abs2(betaD) - (dx**2 + dy**2), circ)
     steps.append(_step(
         "the radius",
-        r"$|\beta|$ is the radius of the rolling circle:",
-        r"|\beta| = r = \frac{|\delta|}{2|\sin(\theta_k - \theta_j)|}",
+        r"$|\Xi|$ is the radius of the rolling circle:",
+        r"|\Xi| = r = \frac{|\Delta|}{2|\sin(\theta_k - \theta_j)|}",
         ok, "reduction modulo the circle relations"))
     steps.append(_step(
         "a true motion",
         r"$\varphi$ is not constant along a self-motion (else $C_j, C_k$ would translate along $u_j$ and $u_k$ by one "
-        r"vector, zero since $D \neq 0$), and $\delta \neq 0$: else $\beta = 0$, the motion would be a rotation about "
+        r"vector, zero since $D \neq 0$), and $\Delta \neq 0$: else $\Xi = 0$, the motion would be a rotation about "
         r"$O$, and the third vertex, on a circle about $O$ and on a line, would stay at $O$ with the other two, "
-        r"which no triangle does.", r"\beta = 0 \implies |X(\varphi) - O| = |X' - M'|",
+        r"which no triangle does.", r"\Xi = 0 \implies |X(\varphi) - O| = |X' - M'|",
         steps[-1].holds and steps[-2].holds, "the closed form"))
     # pole and centrodes
     pD = D * O + aD * uj - D * (Rot * Ap)
@@ -1327,7 +1327,7 @@ def cardanic_proof() -> Derivation:
     moving = _zero(4 * (Im_ - MD).dot(Im_ - MD) - (dx**2 + dy**2), circ)
     steps.append(_step(
         "the centrodes",
-        r"The pole (the point at rest) is $I = p + J\,\frac{dp}{d\varphi} = O + 2\beta e^{-i\varphi}$: it runs on "
+        r"The pole (the point at rest) is $I = p + J\,\frac{dp}{d\varphi} = O + 2\Xi e^{-i\varphi}$: it runs on "
         r"the circle of radius $2r$ about $O$ (fixed centrode), and in the moving plane on the circle of radius "
         r"$r$ about $M'$ (moving centrode), which rolls inside the fixed one, tangent at $I$: the Cardanic motion.",
         r"|I - O| = 2r, \qquad |I' - M'| = r", fixed and pole and moving,
@@ -1352,16 +1352,16 @@ def cardanic_proof() -> Derivation:
     ok = sp.simplify(sp.expand(sp.expand(lhs) - sp.expand(rhs.rewrite(sp.exp)))) == 0
     steps.append(_step(
         "an elliptic trammel",
-        r"With $X' - M' = \rho e^{i\gamma}$ and $\beta = r e^{ib}$, the point moves on an ellipse of semi-axes "
+        r"With $X' - M' = \rho e^{i\gamma}$ and $\Xi = r e^{i\gamma'}$, the point moves on an ellipse of semi-axes "
         r"$\rho + r$ and $|\rho - r|$ about $O$; the points of the rolling circle ($\rho = r$) move on diameters "
-        r"of the fixed circle, of direction $e^{i(\gamma + b)/2}$, so two vertices on one line through $O$ "
+        r"of the fixed circle, of direction $e^{i(\gamma + \gamma')/2}$, so two vertices on one line through $O$ "
         r"coincide in plan view, and each vertex slides on its axis.",
-        r"e^{-i\frac{\gamma + b}{2}}\big(X(\varphi) - O\big) = (\rho + r)\cos\psi + i(\rho - r)\sin\psi, \quad "
-        r"\psi = \varphi + \tfrac{\gamma - b}{2}", ok, "expansion of exponentials"))
+        r"e^{-i\frac{\gamma + \gamma'}{2}}\big(X(\varphi) - O\big) = (\rho + r)\cos\varphi' + i(\rho - r)\sin\varphi', \quad "
+        r"\varphi' = \varphi + \tfrac{\gamma - \gamma'}{2}", ok, "expansion of exponentials"))
     return Derivation(
         "Every real self-motion is a Cardanic motion",
-        r"X(\varphi) = O + e^{i\varphi}(X' - M') + \beta e^{-i\varphi}, \qquad |\beta| = r = "
-        r"\frac{|\delta_{jk}|}{2|\sin(\theta_k - \theta_j)|}, \qquad |I - O| = 2r",
+        r"X(\varphi) = O + e^{i\varphi}(X' - M') + \Xi e^{-i\varphi}, \qquad |\Xi| = r = "
+        r"\frac{|\Delta_{jk}|}{2|\sin(\theta_k - \theta_j)|}, \qquad |I - O| = 2r",
         "every real self-motion of every layout: horizontal passive axes, three distinct leg directions, "
         "equilateral platform of any edge, any tilt", tuple(steps), time.process_time() - t0,
         {"M_times_D": MD, "beta_times_D": betaD, "D": D})
@@ -1718,7 +1718,7 @@ def law_findings(step_deg: float = 5.0) -> list:
                    "\\lambda_2^2 + \\lambda_3^2 - 2\\sqrt3\\,\\lambda_1\\lambda_2\\lambda_3)$, with "
                    "$\\lambda_i = \\sin(\\theta_k - \\theta_j)$: the planar invariants depend only on the passive axes as "
                    "lines, their moduli are those of the discrete Fourier coefficients "
-                   "$z_1 + \\varepsilon z_2 + \\varepsilon^2 z_3$ and $z_1 + \\varepsilon^2 z_2 + \\varepsilon z_3$ of "
+                   "$z_1 + \\zeta_3 z_2 + \\zeta_3^2 z_3$ and $z_1 + \\zeta_3^2 z_2 + \\zeta_3 z_3$ of "
                    "the axes $z_i = e^{2i\\theta_i}$ (times $e/2$), and they are equal exactly when two axes are parallel."),
         scope="every layout: any leg angles, equilateral platform of any edge", standing="proved",
         method="reduction modulo $c_i^2 + s_i^2 = 1$ of the general layout's invariants",
@@ -1739,8 +1739,8 @@ def law_findings(step_deg: float = 5.0) -> list:
     out.append(Finding(
         id="cardanic-every-self-motion",
         statement=("Every real self-motion of every layout is a Cardanic motion of the platform's plan view: each "
-                   "point moves as $X(\\varphi) = O + e^{i\\varphi}(X' - M') + \\beta e^{-i\\varphi}$, a circle of radius "
-                   "$r = |\\delta_{jk}|/(2|\\sin(\\theta_k - \\theta_j)|)$ (the plan view's circumcircle) rolling inside "
+                   "point moves as $X(\\varphi) = O + e^{i\\varphi}(X' - M') + \\Xi e^{-i\\varphi}$, a circle of radius "
+                   "$r = |\\Delta_{jk}|/(2|\\sin(\\theta_k - \\theta_j)|)$ (the plan view's circumcircle) rolling inside "
                    "the circle of radius $2r$ about the common point $O$ of the passive axes, and each vertex slides on "
                    "its axis: an elliptic trammel, for every tilt."),
         scope="every real self-motion of every layout (flipped, upright, vertical and tilted)", standing="proved",
