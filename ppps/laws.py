@@ -1265,7 +1265,7 @@ def cardanic_proof() -> Derivation:
         "two axes are not parallel",
         r"If $\lambda_1 = \lambda_2 = \lambda_3 = 0$ then (leg 1 at 0) $s_2 = s_3 = 0$: the three directions "
         r"would lie in $\{0^\circ, 180^\circ\}$ and two legs would share one. So some pair $(j, k)$ has "
-        r"$D = \sin(\theta_k - \theta_j) \neq 0$; let $O$ be the point where their axes meet.",
+        r"$S_{jk} = \sin(\theta_k - \theta_j) \neq 0$; let $O$ be the point where their axes meet.",
         r"\lambda_1 = \lambda_2 = \lambda_3 = 0 \implies s_2 = s_3 = 0", ok, "Groebner basis"))
     # the plane: two points on two lines through O
     cj, sj, ck, sk = sp.symbols("c_j s_j c_k s_k", real=True)
@@ -1281,11 +1281,11 @@ def cardanic_proof() -> Derivation:
     ok = (aD * uj - bD * uk - D * w).applyfunc(sp.expand) == sp.zeros(2, 1)
     steps.append(_step(
         "the two vertices",
-        r"Write the plan views of $C_j, C_k$ as $A = O + a u_j$ and $B = O + b u_k$. Since "
+        r"Write the plan views of $C_j, C_k$ as $A = O + \sigma_j u_j$ and $B = O + \sigma_k u_k$. Since "
         r"$A - B = \mathrm{Rot}(\varphi)\,\Delta$ with $\Delta$ the (constant) plan view of $C_j - C_k$ in the "
-        r"moving plane, $a$ and $b$ are fixed by $\varphi$:",
-        r"a = \frac{(\mathrm{Rot}(\varphi)\Delta) \times u_k}{D}, \quad b = \frac{(\mathrm{Rot}(\varphi)\Delta) "
-        r"\times u_j}{D}, \quad a u_j - b u_k = \mathrm{Rot}(\varphi)\,\Delta", ok, "expansion"))
+        r"moving plane, $\sigma_j$ and $\sigma_k$ are fixed by $\varphi$:",
+        r"\sigma_j = \frac{(\mathrm{Rot}(\varphi)\Delta) \times u_k}{S_{jk}}, \quad \sigma_k = \frac{(\mathrm{Rot}(\varphi)\Delta) "
+        r"\times u_j}{S_{jk}}, \quad \sigma_j u_j - \sigma_k u_k = \mathrm{Rot}(\varphi)\,\Delta", ok, "expansion"))
     # closed form: X = O + a u_j + Rot (X' - A')
     XD = D * O + aD * uj + D * (Rot * (Xp - Ap))
     MD = D * (Ap - delta / 2) - cosD / 2 * (J * delta)            # D M'
@@ -1298,7 +1298,7 @@ def cardanic_proof() -> Derivation:
         "the closed form of the motion",
         r"Every point $X'$ of the moving plane moves as a sum of two opposite rotations, with "
         r"$M' = \frac{A' + B'}{2} - \frac{\cot(\theta_k - \theta_j)}{2} J\Delta$ and "
-        r"$\Xi = \frac{u_j u_k \bar\Delta}{2iD}$ (complex form, $J$ the quarter turn):",
+        r"$\Xi = \frac{u_j u_k \bar\Delta}{2iS_{jk}}$ (complex form, $J$ the quarter turn):",
         r"X(\varphi) = O + e^{i\varphi}(X' - M') + \Xi\, e^{-i\varphi}", ok,
         "expansion; reduction modulo the circle relations of $u_j, u_k, e^{i\\varphi}$"))
     ok = _zero(4 * _abs2(betaD) - (dx**2 + dy**2), circ)
@@ -1310,7 +1310,7 @@ def cardanic_proof() -> Derivation:
     steps.append(_step(
         "a true motion",
         r"$\varphi$ is not constant along a self-motion (else $C_j, C_k$ would translate along $u_j$ and $u_k$ by one "
-        r"vector, zero since $D \neq 0$), and $\Delta \neq 0$: else $\Xi = 0$, the motion would be a rotation about "
+        r"vector, zero since $S_{jk} \neq 0$), and $\Delta \neq 0$: else $\Xi = 0$, the motion would be a rotation about "
         r"$O$, and the third vertex, on a circle about $O$ and on a line, would stay at $O$ with the other two, "
         r"which no triangle does.", r"\Xi = 0 \implies |X(\varphi) - O| = |X' - M'|",
         steps[-1].holds and steps[-2].holds, "the closed form"))

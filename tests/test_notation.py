@@ -1,0 +1,71 @@
+"""The notation page keeps its promise: each symbol listed once, and the retired letters gone from the pages.
+
+The page ``book/notation.md`` lists each symbol of the book once.  Where a letter had two meanings,
+one of them was renamed; :data:`RETIRED` holds the old spellings (as their LaTeX), which no built page
+(chapters, variants, atlas) may show again, in its mathematics or its prose.
+"""
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from ppps.book import BOOK, HTML
+
+#: LaTeX of a retired spelling -> what replaced it.
+RETIRED = {
+    r"c_\psi": r"\cos\vartheta (the horizontal family's parameter is \vartheta)",
+    r"s_\psi": r"\sin\vartheta",
+    r"\operatorname{Res}_r": r"\operatorname{Res}_T (f = T^2 + mT + l)",
+    r"Br + C": r"mT + l",
+    r"\alpha_i": r"a_i = n_i \cdot w_i",
+    r"\beta_i": r"b_i = n_i \cdot Jw_i (\beta is the tilt)",
+    r"\tau e": r"\mathrm{tol}\cdot e (\tau is the torsion)",
+    r"\mathbf d": r"\boldsymbol\ell, the displacement of the twist's reference point",
+    r"u^T M u + c": r"u^T M u + H",
+    r"c_{ij}": r"\Omega_{ij}",
+    r"\tau_{plus}": r"\xi_+",
+    r"\beta e^{-i\varphi}": r"\Xi e^{-i\varphi} (the Cardanic derivation)",
+    r"\delta_{jk}": r"\Delta_{jk}",
+    r"\varepsilon z_2": r"\zeta_3 z_2",
+}
+
+
+def _symbols(text: str) -> list[str]:
+    """The first cells of the notation tables (the symbols), each split at its top-level commas."""
+    out = []
+    for line in text.splitlines():
+        m = re.match(r"^\| (\$.*?\$(?:[^|]*?)) \|", line)
+        if m and not line.startswith("| symbol"):
+            out += [s.strip() for s in re.findall(r"\$[^$]+\$", m.group(1))]
+    return out
+
+
+def test_each_symbol_is_listed_once():
+    symbols = _symbols((BOOK / "notation.md").read_text(encoding="utf-8"))
+    assert len(symbols) > 40, symbols
+    twice = sorted({s for s in symbols if symbols.count(s) > 1})
+    assert twice == [], f"listed more than once on the notation page: {twice}"
+
+
+def test_the_symbols_of_chapter_3_and_the_atlas_are_listed():
+    text = (BOOK / "notation.md").read_text(encoding="utf-8")
+    for symbol in (r"\beta", r"\tau", r"\psi", r"\kappa_1", r"\delta_1", r"\mathbf E(q)", r"\chi", r"\zeta_3", r"\Xi",
+                   r"\mathrm{tol}", r"\vartheta", r"\boldsymbol\ell", r"\Omega_{ij}", r"\gamma_N"):
+        assert symbol in text, f"the notation page does not list {symbol}"
+
+
+def _pages():
+    return sorted(p for p in HTML.glob("*.html") if p.name not in {"notation.html", "api.html", "genindex.html",
+                                                                    "search.html", "py-modindex.html"})
+
+
+@pytest.mark.book
+def test_no_page_uses_a_retired_spelling(built_book):
+    found = {}
+    for page in _pages():
+        text = page.read_text(encoding="utf-8")
+        hits = [old for old in RETIRED if re.search(re.escape(old) + r"(?![A-Za-z])", text)]
+        if hits:
+            found[page.name] = {old: RETIRED[old] for old in hits}
+    assert found == {}, f"retired notation on the pages (old: new): {found}"
