@@ -58,10 +58,10 @@ __all__ = [
     "ELIMINATED", "KEPT", "ELIMINATION_ORDER", "SQRT3", "ENGINES", "TimedBasis",
     "groebner_timed", "timed", "eliminate", "available_engines", "lift_sqrt3",
     "Certificate", "membership_certificate", "lift_certificate", "IdealComparison", "compare_ideals",
-    "basis_properties", "dimension", "split_by_factors", "Component", "components", "vanishes_on",
+    "basis_properties", "generating_subsets", "dimension", "split_by_factors", "Component", "components", "vanishes_on", "curve_meets",
     "components_over_field", "numeric_points", "in_ideal_singular",
     "lift_to_quaternion", "rotation_of", "sphere",
-    "gradients_parallel", "curve_tangent_in_surface", "fibre", "poses_on_fibre",
+    "gradients_parallel", "curve_tangent_in_surface", "surfaces_along_curve", "fibre", "poses_on_fibre",
 ]
 
 #: Variables eliminated (paper, section 3): the six actuated joints, the position and q1.
@@ -610,6 +610,37 @@ def basis_properties(polys, gens, order: str = "lex", redundancy: bool = True) -
 # ---------------------------------------------------------------------------
 # Components of a zero set
 # ---------------------------------------------------------------------------
+def generating_subsets(polys, target: TimedBasis, gens, order: str = "lex") -> tuple:
+    """Which subsets of ``polys`` generate the ideal of ``target`` (paper, Eq. (23): which printed
+    polynomials are needed), and which of those are reduced bases.
+
+    Every subset is tried: its reduced basis (:func:`groebner_timed`) is compared with the target's
+    (:meth:`TimedBasis.key`).
+
+    Returns
+    -------
+    (same, reduced, minimal) : tuple of lists of index tuples
+        The generating subsets, those that are reduced bases themselves, and the smallest ones
+        (no generating proper subset).
+
+    Examples
+    --------
+    >>> a, b = sp.symbols("a b")
+    >>> generating_subsets([a, b, a + b], groebner_timed([a, b], [a, b]), [a, b])
+    ([(0, 1), (0, 2), (1, 2), (0, 1, 2)], [(0, 1)], [(0, 1), (0, 2), (1, 2)])
+    """
+    same, reduced = [], []
+    for k in range(1, len(polys) + 1):
+        for subset in itertools.combinations(range(len(polys)), k):
+            chosen = [polys[j] for j in subset]
+            if groebner_timed(chosen, gens, order).key() == target.key():
+                same.append(subset)
+                if basis_properties(chosen, gens, order, redundancy=False)["is_reduced"]:
+                    reduced.append(subset)
+    minimal = [s for s in same if not any(set(t) < set(s) for t in same)]
+    return same, reduced, minimal
+
+
 def dimension(basis, gens, order: str = "lex") -> int:
     """Krull dimension of the ideal of a Groebner basis (-1 for the unit ideal).
 
@@ -676,6 +707,22 @@ def vanishes_on(f, component_exprs, gens, order: str = "lex") -> bool:
     """
     _, r = sp.reduced(sp.expand(f), list(component_exprs), *gens, order=order)
     return sp.expand(r) == 0
+
+
+def curve_meets(curve, f, gens=KEPT) -> str:
+    """How the surface f = 0 meets an irreducible curve (its prime ideal's basis ``curve``), exactly:
+    ``"on"`` (f vanishes on the curve), ``"disjoint"`` (the curve and f generate the unit ideal) or
+    ``"meets"``.
+
+    Examples
+    --------
+    >>> circle = [S.q4, S.q2**2 + S.q3**2 - 1]
+    >>> curve_meets(circle, S.q2**2 + S.q3**2 + 2*S.q4**2 - 1), curve_meets(circle, S.q2**2 - 4), curve_meets(circle, S.q2)
+    ('on', 'disjoint', 'meets')
+    """
+    if vanishes_on(f, curve, gens):
+        return "on"
+    return "disjoint" if groebner_timed(list(curve) + [f], gens).is_one else "meets"
 
 
 def split_by_factors(exprs, gens, order: str = "lex") -> list:
@@ -952,6 +999,24 @@ def curve_tangent_in_surface(curve, surface, gens=KEPT) -> bool:
     grad = lambda h: sp.Matrix([sp.diff(h, v) for v in gens])  # noqa: E731
     tangent = grad(c1).cross(grad(c2))
     return vanishes_on(tangent.dot(grad(surface)), list(curve), gens)
+
+
+def surfaces_along_curve(curve, surfaces, gens=KEPT) -> dict:
+    """Each surface against a curve of (q2, q3, q4) and the unit sphere (paper, "tangential", end of §3).
+
+    Lists, one entry per surface: ``on`` (:func:`vanishes_on`), ``tangent_in``
+    (:func:`curve_tangent_in_surface`), ``meets`` (the basis of the curve with the surface; the unit
+    ideal when they do not meet), ``contact`` (the basis of the surface with the unit sphere),
+    ``parallel`` (on the curve, with normals parallel to the sphere's, :func:`gradients_parallel`)
+    and ``double`` (the contact with the sphere is q4^2 = 0 without q4 = 0: a double contact).
+    """
+    curve = list(curve)
+    contact = [groebner_timed([f, sphere()], gens, label="surface and unit sphere") for f in surfaces]
+    on = [vanishes_on(f, curve, gens) for f in surfaces]
+    return {"on": on, "tangent_in": [curve_tangent_in_surface(curve, f, gens) for f in surfaces],
+            "meets": [groebner_timed(curve + [f], gens) for f in surfaces], "contact": contact,
+            "parallel": [o and gradients_parallel(f, sphere(), curve, gens) for f, o in zip(surfaces, on)],
+            "double": [vanishes_on(S.q4**2, c.exprs, gens) and not vanishes_on(S.q4, c.exprs, gens) for c in contact]}
 
 
 def fibre(design: Design, pose, order: str = "lex", engine: str = "sympy") -> TimedBasis:
