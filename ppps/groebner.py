@@ -717,7 +717,8 @@ def curve_meets(curve, f, gens=KEPT) -> str:
     Examples
     --------
     >>> circle = [S.q4, S.q2**2 + S.q3**2 - 1]
-    >>> curve_meets(circle, S.q2**2 + S.q3**2 + 2*S.q4**2 - 1), curve_meets(circle, S.q2**2 - 4), curve_meets(circle, S.q2)
+    >>> ellipsoid, cylinder = S.q2**2 + S.q3**2 + 2*S.q4**2 - 1, S.q2**2 + S.q3**2 - 4
+    >>> curve_meets(circle, ellipsoid), curve_meets(circle, cylinder), curve_meets(circle, S.q2)
     ('on', 'disjoint', 'meets')
     """
     if vanishes_on(f, curve, gens):

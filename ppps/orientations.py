@@ -31,7 +31,8 @@ __all__ = ["lowered", "real_components", "elimination_parameter", "elimination_r
            "vanishing_order", "curve_and_surface", "against_singularity", "touches_sphere_along", "real_points",
            "pose_conditions", "elimination_is_reduced", "elimination_members", "missing_without_norm",
            "lies_on_piece", "tilts_along", "on_some_surface", "curve_for_drawing", "piece_information",
-           "spread_along_circle", "sample_families", "circle_poses", "det_at_orientations"]
+           "spread_along_circle", "sample_families", "circle_poses", "det_at_orientations",
+           "random_unit_quaternions"]
 
 
 def real_components(design: Design) -> list:
@@ -469,7 +470,7 @@ def vanishing_order(det, q, t, h: float = 1e-3) -> int:
     Examples
     --------
     >>> import numpy as np
-    >>> f = lambda q1, q2, q3, q4: q1 * q4
+    >>> f = lambda q1, q2, q3, q4: (q1 - q4) * (q1 + q4)
     >>> vanishing_order(f, np.array([0, 1.0, 0, 0]), np.array([0, 0, 1.0, 0]))
     2
     """
@@ -715,3 +716,11 @@ def det_at_orientations(design: Design, det, points) -> list:
     f = sp.lambdify(S.quaternion, design.field.numeric(det).xreplace(numeric_constants(design)), "numpy")
     points = [tuple(float(c) for c in pt) for pt in points]
     return [f(np.sqrt(max(0.0, 1 - sum(c * c for c in pt))), *pt) for pt in points]
+
+
+def random_unit_quaternions(rng, n: int) -> "np.ndarray":
+    """``n`` unit quaternions drawn uniformly on the 3-sphere (normalized Gaussian vectors), one per row."""
+    import numpy as np
+
+    q = rng.normal(size=(n, 4))
+    return q / np.linalg.norm(q, axis=1)[:, None]

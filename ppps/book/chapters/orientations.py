@@ -19,13 +19,13 @@ __all__ = [
     "design_line", "components_table", "conditions_shown", "constants_math", "components_sentence",
     "system_sentence", "pose_conditions_math", "expected_pose_ideal", "elimination_shown",
     "membership_sentence", "comparison_intro", "comparison_shown", "printed_basis_shown",
-    "subsets_sentence", "printed_set_sentence", "eq23_verdict", "norm_sentence", "residual_sentence",
+    "subsets_sentence", "printed_set_sentence", "eq23_verdict", "norm_shown", "residual_sentence",
     "pieces_shown", "zero_set_sentence", "ranks_sentence", "determinant_shown", "order_words",
     "singularity_table", "singular_sentence", "tilt_sentence", "square_sentence", "singular_verdict",
     "unit_circle_verdict", "intersection_sentence", "tangency_list", "surface_items",
     "tangential_verdict", "spreads_sentence", "fibre_table", "any_position_verdict", "figure_verdict",
     "point_label", "summary", "glance", "split_budget_sentence", "condition_residual_sentence",
-    "engines_sentence", "engines_skipped",
+    "engines_sentence", "engines_skipped", "home_fibre_shown",
 ]
 
 #: the names the reader sees for the computation's helper symbols: s is sqrt(3), X and Y the tilt
@@ -65,8 +65,8 @@ def inline_latex(e, width: int = 80) -> str:
     Examples
     --------
     >>> q2, q3 = sp.symbols("q2 q3")
-    >>> inline_latex(q2**2 - q3**2), inline_latex((q2 + q3)**9, width=20)
-    ('\\\\left(q_{2} - q_{3}\\\\right) \\\\left(q_{2} + q_{3}\\\\right)', '\\\\text{(a polynomial of degree 9 with 10 terms)}')
+    >>> print(inline_latex(q2**2 - q3**2), inline_latex((q2 + q3)**9, width=20), sep="; ")
+    q_{2}^{2} - q_{3}^{2}; \\text{(a polynomial of degree 9 with 10 terms)}
     """
     e = sp.expand(sp.sympify(e).xreplace(READER_NAMES))
     text = sp.latex(sp.factor(e)) if len(sp.latex(sp.factor(e))) <= len(sp.latex(e)) else sp.latex(e)
@@ -293,8 +293,11 @@ def eq23_verdict(elim, cmp, props, minimal):
                   "certificate p6": props["redundant"][5].latex(names[:5])})
 
 
-def norm_sentence(missing, dimension) -> Markdown:
-    """What the unit norm adds: the computed polynomials missing without it, and the cone left."""
+def norm_shown(no_norm, missing, dimension) -> list:
+    """What the unit norm adds: the computed polynomials missing without it, and the cone left (nothing
+    when the elimination without the norm ``no_norm`` was not computed)."""
+    if no_norm is None:
+        return []
     if missing is not None:
         text = ("Computed polynomials $g_i$ that are *not* in the ideal without the unit norm: "
                 + (", ".join(f"$g_{{{i}}}$" for i in missing) if missing else "none") + ". ")
@@ -308,7 +311,7 @@ def norm_sentence(missing, dimension) -> Markdown:
         text += "The unit norm is what cuts it down to the bounded set below: it is needed."
     elif missing is not None:
         text += "Here the unit norm adds nothing to the elimination ideal."
-    return Markdown(text)
+    return [Markdown(text)]
 
 
 def residual_sentence(along: dict, generic: dict, n: int) -> Markdown:
@@ -695,3 +698,10 @@ def engines_skipped(elim, degree: int) -> Markdown:
     return Markdown(f"Not repeated for this design: its basis has coefficients in the field of degree {degree} "
                     "(carried as an extra variable), where the naive Buchberger algorithm is too slow; the "
                     "elimination was made by " + elim.engine + " and its members certified above.")
+
+
+def home_fibre_shown(fibre, pieces) -> list:
+    """For the paper's design: the fibre of the direct kinematics through the home pose, piece by piece."""
+    return [Markdown("For the paper's design the home pose has actuated values on the self-motion component. "
+                     "The fibre through the home pose (" + basis_words(fibre).rstrip(".") + "), piece by piece:"),
+            pieces_math(pieces)]
