@@ -132,7 +132,7 @@ def components_table(design, components):
 
 def conditions_shown(components) -> list:
     """The components' conditions on the actuated joints, one line per component."""
-    return [Markdown("Their conditions on the actuated joints:"), _aligned(
+    return [Markdown("Their conditions on the actuated joints $\\rho_{iy}, \\rho_{iz}$ of the legs $i = 1, 2, 3$:"), _aligned(
         rf"&\text{{component {j + 1}:}}\quad " + r",\ ".join(f"{inline_latex(g, 60)} = 0" for g in c.generators)
         for j, c in enumerate(components))]
 
@@ -186,7 +186,8 @@ def elimination_shown(elim, relations, component: int, named: bool) -> list:
         + " — elimination ideal, with the unit norm"
     shown = basis_shown(elim, title)
     if relations:
-        shown += [Markdown("The extra variables " + ", ".join(f"${sp.latex(g)}$" for g in elim.gens if g not in KEPT)
+        extra = (sp.latex(g.xreplace(READER_NAMES)) for g in elim.gens if g not in KEPT)
+        shown += [Markdown("The extra variables " + ", ".join(f"${g}$" for g in extra)
                            + " satisfy relations (their minimal polynomials and the polynomials defining the tilt):"),
                   _aligned(f"&{long_latex(r, 6)} = 0" for r in relations)]
     return shown
@@ -662,7 +663,8 @@ def _glance_zero_set(elim, split: bool, n_curves: int, n_points: int, n_orientat
 def glance(n_real, elim, print_applies, split, counts, orders, double_half_turns, surfaces, relations) -> Markdown:
     """The findings at a glance (top of the page); ``double_half_turns`` says whether every family is
     made of half-turns where det A, in the tilt β, has the double zero of 1 + cos β."""
-    singular = (f"- **Singular**: along every self-motion $\\det\\mathbf A$ vanishes, to order "
+    singular = ("- **Singular**: along every self-motion the determinant of the Jacobian $\\mathbf A$ of the "
+                f"parallel singularity, $\\det\\mathbf A$, vanishes, to order "
                 f"{min(min(v) for v in orders.values())} or more"
                 + (" — on the half-turns (tilt $\\beta = 180^\\circ$), where $\\det\\mathbf A \\propto \\cos\\beta\\,"
                    "(1+\\cos\\beta)\\cdots$ has a double zero" if double_half_turns else "") + ".")
