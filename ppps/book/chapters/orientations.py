@@ -86,7 +86,9 @@ def basis_words(tb) -> str:
 
 
 def basis_shown(tb, name: str, letter: str = "g") -> list:
-    """A basis for the page: its name and :func:`basis_words`, then its polynomials ``g_1, g_2, ...``."""
+    """A basis for the page: its name and :func:`basis_words`, then its polynomials ``g_1, g_2, ...``
+    (``letter`` names them: the page keeps ``g`` for the elimination basis, ``g'`` for the one without
+    the unit norm and a barred g for the intersection with the singularity)."""
     return [Markdown(f"**{name}**: " + basis_words(tb)),
             _aligned(f"{letter}_{{{i}}} &= {long_latex(e)}" for i, e in enumerate(tb.exprs, start=1))]
 
@@ -300,7 +302,8 @@ def norm_shown(no_norm, missing, dimension) -> list:
     if no_norm is None:
         return []
     if missing is not None:
-        text = ("Computed polynomials $g_i$ that are *not* in the ideal without the unit norm: "
+        text = ("Computed polynomials $g_i$ (the basis with the unit norm, above) that are *not* in the ideal "
+                "without the unit norm: "
                 + (", ".join(f"$g_{{{i}}}$" for i in missing) if missing else "none") + ". ")
     else:
         text = ("Deciding which computed polynomials lie in this ideal exceeds the time budget for this design "
