@@ -46,6 +46,12 @@ __all__ = [
     "quadratic_form_in_rotation", "rotation_form_latex", "unit_quaternion_identity", "tilt_torsion_quaternion",
     "in_tilt_torsion", "tilt_torsion_rotation", "layout_factor_tilt_torsion", "Twist", "uncontrolled_twists", "AZIMUTH", "TILT", "TORSION",
     "layout_coefficients", "det_A_tilt_torsion", "twist_geometry",
+    "REFERENCE_SHIFT", "frame_change_determinants", "DetAFactorization", "det_A_factorization",
+    "LAYOUT_COEFFICIENTS", "layout_form", "GeneralLayoutCheck", "general_layout_check", "orientation_pose",
+    "pose_orientation", "random_position_poses", "position_independence", "finite_difference_errors",
+    "elimination_check", "sphere_meet", "VERTICAL_FACTOR", "block_factors", "variables_of",
+    "rotation_form_identities", "tilt_torsion_error", "horizontal_lines_concurrency", "sigma_min_on_surfaces",
+    "surface_distances", "sigma_min_away", "scan_summary", "design_comparison",
 ]
 
 _ORIENTATION = (S.q2, S.q3, S.q4)
@@ -1571,3 +1577,505 @@ def twist_geometry(twist: Twist, design: Design, pose) -> dict:
             "in_platform_plane": bool(abs(d @ normal) < 1e-9
                                       and (kind == "translation" or abs((point - centre) @ normal) < 1e-9)),
             "normal_to_platform": bool(abs(abs(d @ normal) - 1) < 1e-9)}
+
+
+# ---------------------------------------------------------------------------------------------
+# The chapter's own checks of section 3, for any design: each returns the computed quantities
+# and leaves the verdict (an assertion with its values) to the caller.
+# ---------------------------------------------------------------------------------------------
+
+#: The displacement (l1, l2, l3) of the twist's reference point, in :func:`frame_change_determinants`.
+REFERENCE_SHIFT = sp.symbols("ell1:4", real=True)
+
+
+def frame_change_determinants() -> tuple:
+    r"""The determinants of the two changes of twist convention (paper, Eq. (20)).
+
+    Moving the reference point by :math:`\boldsymbol\ell` multiplies the twist by
+    ``[[I, -[l]x], [0, I]]``; writing omega in the platform frame multiplies A by
+    ``diag(I, R)``.  Both leave det A unchanged on unit quaternions.
+
+    Returns
+    -------
+    (det_shift, det_body)
+        The first expanded, the second reduced modulo ``|q|^2 = 1``.
+
+    Examples
+    --------
+    >>> frame_change_determinants()
+    (1, 1)
+    """
+    l1, l2, l3 = REFERENCE_SHIFT
+    skew = sp.Matrix([[0, -l3, l2], [l3, 0, -l1], [-l2, l1, 0]])
+    shift = sp.Matrix(sp.BlockMatrix([[sp.eye(3), -skew], [sp.zeros(3), sp.eye(3)]]))
+    body = sp.diag(sp.eye(3), rotation_matrix(S.quaternion))
+    return sp.expand(shift.det()), reduce_unit_norm(body.det())
+
+
+@dataclass(frozen=True)
+class DetAFactorization:
+    """det A of one design, exactly, with its factors on unit quaternions (paper, Eq. (21)).
+
+    Attributes
+    ----------
+    det_A : sympy.Expr
+        det A of :func:`jacobians` (Berkowitz, reduced in the design's field).
+    constant, factors
+        :func:`parallel_singularity`: the constant and the ``(factor, multiplicity)`` pairs.
+    dropped_power : int
+        The power of ``|q|^2`` that the factors leave out.
+    degrees : list of int
+        The total degree of each factor.
+    exact : bool
+        ``det A == constant |q|^(2 dropped_power) prod factors`` exactly in the field.
+    """
+
+    det_A: sp.Expr
+    constant: sp.Expr
+    factors: list
+    dropped_power: int
+    degrees: list
+    exact: bool
+
+
+def det_A_factorization(design: Design) -> DetAFactorization:
+    """det A of ``design`` computed directly and checked exactly against :func:`parallel_singularity`.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> F = det_A_factorization(paper_design())
+    >>> F.exact, F.dropped_power, F.degrees
+    (True, 1, [1, 1, 2])
+    """
+    K = design.field
+    det_gen = K.reduce(K.to_generator(_det_A(design)))
+    c, factors = parallel_singularity(design)
+    product = sp.Mul(*(f**m for f, m in factors))
+    dropped = (6 - sp.Poly(product, *S.quaternion).total_degree()) // 2
+    exact = K.reduce(det_gen - K.to_generator(c * (unit_norm() + 1)**dropped * product)) == 0
+    degrees = [sp.Poly(f, *S.quaternion).total_degree() for f, _ in factors]
+    return DetAFactorization(_det_A(design), c, factors, dropped, degrees, exact)
+
+
+#: The layout coefficients of L as symbols, in the order X1, Y1, X2, Y2.
+LAYOUT_COEFFICIENTS = sp.symbols("X_1 Y_1 X_2 Y_2", real=True)
+
+
+def layout_form(coefficients=LAYOUT_COEFFICIENTS) -> sp.Expr:
+    """The layout factor ``L = sqrt(3) (X1 (q1^2 - q4^2) + 2 Y1 q1 q4 - X2 (q2^2 - q3^2) - 2 Y2 q2 q3)``.
+
+    Examples
+    --------
+    >>> layout_form((1, 0, 0, 0))
+    sqrt(3)*(q1**2 - q4**2)
+    """
+    X1, Y1, X2, Y2 = coefficients
+    q1, q2, q3, q4 = S.quaternion
+    return sp.sqrt(3) * (X1 * (q1**2 - q4**2) + 2 * Y1 * q1 * q4 - X2 * (q2**2 - q3**2) - 2 * Y2 * q2 * q3)
+
+
+@dataclass(frozen=True)
+class GeneralLayoutCheck:
+    """The general factorization of det A against one design (see :func:`general_layout_check`).
+
+    Attributes
+    ----------
+    form_holds : bool
+        The general layout factor is exactly :func:`layout_form` with the coefficients read from it.
+    common_free : bool
+        The common factors involve no leg angle.
+    specialized_equal : bool
+        The general factorization at the design's exact directions and edge equals det A (in the field).
+    trig_error : float
+        Largest difference between the trigonometric X1, Y1, X2, Y2 and L's coefficients at random layouts.
+    numeric_error : float
+        Largest difference between the general formula and the numerical det A at random unit quaternions.
+    n_layouts, n_quaternions : int
+        The two sample sizes.
+    """
+
+    form_holds: bool
+    common_free: bool
+    specialized_equal: bool
+    trig_error: float
+    numeric_error: float
+    n_layouts: int
+    n_quaternions: int
+
+
+def general_layout_check(design: Design, seed: int, n_layouts: int = 20, n_quaternions: int = 50) -> GeneralLayoutCheck:
+    """Check :func:`general_parallel_singularity` exactly and numerically against ``design``.
+
+    Random layouts come from ``seed + 4``, random unit quaternions from ``seed + 3``.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> c = general_layout_check(paper_design(), 0, 3, 5)
+    >>> c.form_holds, c.specialized_equal, c.trig_error < 1e-12, c.numeric_error < 1e-9
+    (True, True, True, True)
+    """
+    K, G = design.field, general_parallel_singularity()
+    q1, q2, q3, q4 = S.quaternion
+    PL = sp.Poly(G.layout_factor, *S.quaternion)
+    read = [PL.coeff_monomial(q1**2) / sp.sqrt(3), PL.coeff_monomial(q1 * q4) / (2 * sp.sqrt(3)),
+            -PL.coeff_monomial(q2**2) / sp.sqrt(3), -PL.coeff_monomial(q2 * q3) / (2 * sp.sqrt(3))]
+    form_holds = sp.expand(layout_form(read) - G.layout_factor) == 0
+    angles = set(LAYOUT_COS + LAYOUT_SIN + THETA)
+    common_free = all(not (f.free_symbols & angles) for f in G.common)
+    values = _layout_values(design)
+    norm2 = unit_norm() + 1
+    whole = G.constant * norm2 * sp.Mul(*G.common) * G.layout_factor
+    det_gen = K.to_generator(det_A_factorization(design).det_A)
+    specialized_equal = K.reduce(K.reduce(K.to_generator(whole.xreplace(values))) - det_gen) == 0
+    trig = (G.coefficients["upright"][0], G.coefficients["upright"][1],
+            G.coefficients["flipped"][0], G.coefficients["flipped"][1])
+    rng = np.random.default_rng(seed + 4)
+    trig_error = 0.0
+    for _ in range(n_layouts):
+        th = rng.uniform(-np.pi, np.pi, 3)
+        sub_cs = {**dict(zip(LAYOUT_COS, np.cos(th))), **dict(zip(LAYOUT_SIN, np.sin(th)))}
+        for a, b in zip(read, trig):
+            trig_error = max(trig_error, abs(float(a.subs(sub_cs)) - float(b.subs(dict(zip(THETA, th))))))
+    general = (G.constant * norm2 * sp.Mul(*G.common) * layout_form(trig)).subs(
+        dict(zip(THETA, design.leg_angles))).subs(EDGE, design.edge).evalf()
+    f = sp.lambdify(S.quaternion, general, "numpy")
+    q = random_unit_quaternions(n_quaternions, seed + 3)
+    numeric_error = float(np.max(np.abs(np.array([f(*row) for row in q]) - np.linalg.det(jacobian_function(design)(q)))))
+    return GeneralLayoutCheck(form_holds, common_free, specialized_equal, trig_error, numeric_error,
+                              n_layouts, n_quaternions)
+
+
+def orientation_pose(design: Design, q) -> dict:
+    """The pose of orientation ``q`` whose platform centroid is at the centroid of the home pose.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> p = orientation_pose(paper_design(), [1, 0, 0, 0])
+    >>> round(p["q1"], 3), round(p["z"], 3)
+    (1.0, 0.0)
+    """
+    from .geometry import numeric_value, platform_points
+    from .kinematics import home_pose
+    home = home_pose(design)
+    V = [np.array([numeric_value(design, c) for c in v]) for v in platform_points(design)]
+    centroid = np.array([numeric_value(design, home[k]) for k in ("x", "y", "z")]) + np.mean(V, axis=0)
+    qf = np.array([float(c) for c in q])
+    P = centroid - np.asarray(rotation_matrix(qf), dtype=float) @ np.mean(V, axis=0)
+    return dict(x=float(P[0]), y=float(P[1]), z=float(P[2]), q1=float(qf[0]), q2=float(qf[1]), q3=float(qf[2]),
+                q4=float(qf[3]))
+
+
+def pose_orientation(pose) -> list:
+    """The quaternion ``[q1, q2, q3, q4]`` of a pose dictionary."""
+    return [pose[k] for k in ("q1", "q2", "q3", "q4")]
+
+
+def random_position_poses(rng, q, n: int) -> list:
+    """``n`` poses of orientation ``q`` at positions drawn uniformly in [-1, 1]^3 from ``rng``."""
+    poses = []
+    for _ in range(n):
+        x0, y0, z0 = rng.uniform(-1.0, 1.0, 3)
+        poses.append(dict(x=x0, y=y0, z=z0, q1=q[0], q2=q[1], q3=q[2], q4=q[3]))
+    return poses
+
+
+def position_independence(design: Design, rng, seed: int, n_orientations: int = 4, n_positions: int = 4) -> dict:
+    """det A from finite differences at random positions, for a few random orientations (no symbolic input).
+
+    Since ``A t + B rho_dot = 0``, ``A = -B J`` with J the finite-difference Jacobian of the
+    inverse kinematics; its determinant must not change with the position.  Orientations come
+    from ``seed``, positions from ``rng`` (consumed).
+
+    Returns
+    -------
+    dict
+        ``rows``: per orientation (q, mean of det(-B J), spread max - min, symbolic det A);
+        ``sign_gaps``: relative differences between det(-J) and det(J); ``largest_spread``;
+        ``fd_vs_symbolic``: largest |mean - symbolic|.
+    """
+    _, B = jacobians(design)
+    Bf = np.array(B.applyfunc(design.field.numeric), dtype=float)
+    A_of = jacobian_function(design)
+    rows, sign_gaps = [], []
+    for q in random_unit_quaternions(n_orientations, seed):
+        dets = []
+        for pose in random_position_poses(rng, q, n_positions):
+            J = finite_difference_jacobian(design, pose)
+            dets.append(np.linalg.det(-Bf @ J))
+            sign_gaps.append(abs(np.linalg.det(-J) - np.linalg.det(J)) / max(1.0, abs(np.linalg.det(J))))
+        rows.append((q, float(np.mean(dets)), float(np.ptp(dets)), float(np.linalg.det(A_of(q)))))
+    return {"rows": rows, "sign_gaps": sign_gaps, "largest_spread": max(s for _, _, s, _ in rows),
+            "fd_vs_symbolic": max(abs(m - d) for _, m, _, d in rows)}
+
+
+def finite_difference_errors(design: Design, rng, n: int, seed: int) -> list:
+    """Largest entry of ``A + B J_fd`` at ``n`` random poses (orientations from ``seed``, positions from ``rng``)."""
+    _, B = jacobians(design)
+    A_of, Bn = jacobian_function(design), np.array(B, dtype=float)
+    errors = []
+    for q in random_unit_quaternions(n, seed):
+        pose = random_position_poses(rng, q, 1)[0]
+        errors.append(float(np.abs(A_of(q) + Bn @ finite_difference_jacobian(design, pose)).max()))
+    return errors
+
+
+def _even_in_q1(f) -> bool:
+    m = sp.expand(f.subs(S.q1, -S.q1))
+    return sp.expand(f - m) == 0 or sp.expand(f + m) == 0
+
+
+def _mirror_is_factor(f, factors, K) -> bool:
+    m = sp.expand(f.subs(S.q1, -S.q1))
+    return any(K.reduce(K.to_generator(sp.expand(m * sp.Poly(g, *S.quaternion).LC()
+                                                 - g * sp.Poly(m, *S.quaternion).LC()))) == 0 for g, _ in factors)
+
+
+def elimination_check(design: Design, factors, surfaces) -> dict:
+    """Which factor of det A gives which surface of Eq. (22), checked exactly.
+
+    Each surface must be, up to a constant, the reduction modulo the unit norm of its factor
+    (of the factor times its image under q1 -> -q1 when the factor is not even in q1).
+
+    Returns
+    -------
+    dict
+        ``surface_of``: for each factor (in order) the index of its surface; ``holds``: every
+        check passed; ``whole``: per surface, whether every point of it is singular (each of its
+        factors even in q1 or with its mirror image among the factors).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> d = paper_design()
+    >>> r = elimination_check(d, parallel_singularity(d)[1], singularity_surfaces(d))
+    >>> r["surface_of"], r["holds"], r["whole"]
+    ([0, 0, 1], True, [True, True])
+    """
+    K = design.field
+    surface_of = [next(j for j, s in enumerate(surfaces) if sp.expand(s - eliminate_q1(f)) == 0) for f, _ in factors]
+    holds = True
+    for (f, _), j in zip(factors, surface_of):
+        r = reduce_unit_norm(f if _even_in_q1(f) else sp.expand(f * f.subs(S.q1, -S.q1)))
+        r, s = K.to_generator(r), K.to_generator(surfaces[j])
+        lr, ls = sp.Poly(r, *S.quaternion[1:]).LC(), sp.Poly(s, *S.quaternion[1:]).LC()
+        holds &= K.reduce(sp.expand(r * ls - s * lr)) == 0
+    whole = [all(_even_in_q1(f) or _mirror_is_factor(f, factors, K) for (f, _), k in zip(factors, surface_of) if k == j)
+             for j in range(len(surfaces))]
+    return {"surface_of": surface_of, "holds": bool(holds), "whole": whole}
+
+
+def sphere_meet(design: Design, surface) -> sp.Expr:
+    """The surface's polynomial minus the multiple of ``q2^2 + q3^2 + q4^2 - 1`` that removes its constant.
+
+    It vanishes where the surface meets the unit sphere (q1 = 0, the half-turns).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> sphere_meet(paper_design(), S.q2**2 + S.q3**2 - 1)
+    -q4**2
+    """
+    K = design.field
+    c0 = sp.Poly(surface, *S.quaternion[1:]).coeff_monomial(1)
+    meet = K.from_generator(K.to_generator(sp.expand(surface + c0 * (S.q2**2 + S.q3**2 + S.q4**2 - 1))))
+    return sp.factor(meet) if K.radicals else meet
+
+
+#: The common factor R33 of det A.
+VERTICAL_FACTOR = S.q1**2 - S.q2**2 - S.q3**2 + S.q4**2
+
+
+def block_factors(factors) -> tuple:
+    """The factors of det A split between det H (vertical actuators) and det Y (horizontal ones).
+
+    Returns ``(from_H, from_Y)``: the factors equal to +-R33, and the other ``(factor, multiplicity)`` pairs.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> block_factors(parallel_singularity(paper_design())[1])[0]
+    [q1**2 - q2**2 - q3**2 + q4**2]
+    """
+    is_vertical = lambda f: sp.expand(f - VERTICAL_FACTOR) == 0 or sp.expand(f + VERTICAL_FACTOR) == 0  # noqa: E731
+    return [f for f, _ in factors if is_vertical(f)], [(f, m) for f, m in factors if not is_vertical(f)]
+
+
+def variables_of(design: Design, expr) -> list:
+    """The names of the variables of an expression or matrix, the design's field generator left out, sorted."""
+    K = design.field
+    constants = {K.generator} if hasattr(K, "generator") else set()
+    return sorted(map(str, expr.free_symbols - constants))
+
+
+def rotation_form_identities(factors, seed: int, n: int = 200) -> list:
+    """The quadratic factors of det A (and the blocks of L) written with the entries of R (Eq. (10)).
+
+    The quadratic factors, the product of the two linear factors when there are exactly two,
+    then the blocks ``q1^2 - q4^2, 2 q1 q4, q2^2 - q3^2, 2 q2 q3`` of :func:`layout_form` not
+    already listed.  Each identity is proved by reduction modulo ``|q|^2 = 1``
+    (:func:`unit_quaternion_identity`) and checked at ``n`` random unit quaternions.
+
+    Returns
+    -------
+    list of dict
+        ``form``, ``what`` (None, or "the product of the two linear factors"), ``C`` and ``c``
+        (``form = sum C_ij R_ij + c``), ``holds`` (exact) and ``error`` (numeric).
+
+    Examples
+    --------
+    >>> r = rotation_form_identities([(VERTICAL_FACTOR, 1)], 0, 10)
+    >>> len(r), all(i["holds"] for i in r), r[0]["C"][2, 2]
+    (5, True, 1)
+    """
+    degree = lambda f: sp.Poly(f, *S.quaternion).total_degree()  # noqa: E731
+    forms = [(f, None) for f, _ in factors if degree(f) == 2]
+    linear = [f for f, _ in factors if degree(f) == 1]
+    if len(linear) == 2:
+        forms.append((sp.expand(linear[0] * linear[1]), "the product of the two linear factors"))
+    q1, q2, q3, q4 = S.quaternion
+    blocks = [q1**2 - q4**2, 2 * q1 * q4, q2**2 - q3**2, 2 * q2 * q3]
+    forms += [(f, None) for f in blocks if all(sp.expand(f - g) != 0 for g, _ in forms)]
+    R = rotation_matrix(S.quaternion)
+    out = []
+    for f, what in forms:
+        C, c = quadratic_form_in_rotation(f)
+        g = sum((C[i, j] * R[i, j] for i in range(3) for j in range(3)), c)
+        holds, err = unit_quaternion_identity(f, g, n=n, seed=seed)
+        out.append({"form": f, "what": what, "C": C, "c": c, "holds": bool(holds), "error": float(err)})
+    return out
+
+
+def tilt_torsion_error(design: Design, seed: int, n: int = 50) -> float:
+    """Largest difference between :func:`det_A_tilt_torsion` and the numerical det A at ``n`` random angle triples."""
+    K = design.field
+    f = sp.lambdify((AZIMUTH, TILT, TORSION), K.numeric(det_A_tilt_torsion(design)), "numpy")
+    A_of = jacobian_function(design)
+    err = 0.0
+    for ang in np.random.default_rng(seed).uniform(-np.pi, np.pi, size=(n, 3)):
+        q = np.array([float(c) for c in sp.Matrix(tilt_torsion_quaternion(*ang)).evalf()])
+        err = max(err, abs(float(f(*ang)) - float(np.linalg.det(A_of(q)))))
+    return err
+
+
+def horizontal_lines_concurrency(design: Design, pose) -> float:
+    """The determinant of the three plan-view lines through C_i along the legs' y directions at ``pose``.
+
+    It vanishes exactly when the three lines of the horizontal constraints meet in one point.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> d, h = paper_design(), 2**-0.5
+    >>> abs(horizontal_lines_concurrency(d, orientation_pose(d, [h, 0, 0, h]))) < 1e-12
+    True
+    >>> abs(horizontal_lines_concurrency(d, orientation_pose(d, [1, 0, 0, 0]))) > 0.1
+    True
+    """
+    from .geometry import leg_frame, numeric_value, platform_points
+    K = design.field
+    V = [np.array([numeric_value(design, c) for c in v]) for v in platform_points(design)]
+    R = np.asarray(rotation_matrix(pose_orientation(pose)), dtype=float)
+    rows = []
+    for i in (1, 2, 3):
+        C = R @ V[i - 1] + np.array([pose["x"], pose["y"], pose["z"]])
+        e = np.array(leg_frame(design, i).applyfunc(K.numeric).evalf(), dtype=float)[:2, 1]
+        n = np.array([-e[1], e[0]])
+        rows.append([n[0], n[1], -n @ C[:2]])
+    return float(np.linalg.det(np.array(rows)))
+
+
+def sigma_min_on_surfaces(design: Design, surfaces, factors, resolution: int) -> list:
+    """``(points, largest sigma_min(A))`` on the singular part of each surface (``q1 >= 0``).
+
+    The points are those of :func:`surface_mesh` at ``resolution`` where a factor vanishes
+    (:func:`singular_mask`).
+    """
+    factor_list = [f for f, _ in factors]
+    out = []
+    for s in surfaces:
+        X, Y, Z = (a.ravel() for a in surface_mesh(s, resolution))
+        keep = ~np.isnan(X)
+        u = np.column_stack([X[keep], Y[keep], Z[keep]])
+        u = u[singular_mask(factor_list, u)]
+        q = np.column_stack([np.sqrt(np.clip(1 - np.sum(u**2, axis=1), 0, None)), u])
+        out.append((len(q), float(smallest_singular_value(design, q).max())))
+    return out
+
+
+def surface_distances(design: Design, surfaces, u) -> np.ndarray:
+    """The first-order distance ``min |f| / |grad f|`` of the points ``u`` (rows (q2, q3, q4)) to the surfaces."""
+    K = design.field
+    dist = np.full(len(u), np.inf)
+    for s in surfaces:
+        s_num = K.numeric(s)
+        f_s = sp.lambdify(S.quaternion[1:], s_num, "numpy")
+        g_s = sp.lambdify(S.quaternion[1:], [sp.diff(s_num, v) for v in S.quaternion[1:]], "numpy")
+        vals = np.abs(np.asarray(f_s(*u.T), dtype=float))
+        grads = np.linalg.norm(np.array([np.broadcast_to(np.asarray(g, dtype=float), vals.shape)
+                                         for g in g_s(*u.T)]), axis=0)
+        dist = np.minimum(dist, vals / np.maximum(grads, 1e-12))
+    return dist
+
+
+def sigma_min_away(design: Design, surfaces, seed: int, n: int = 400, gap: float = 0.05) -> dict:
+    """sigma_min(A) at ``n`` random orientations (from ``seed``) farther than ``gap`` from every surface.
+
+    Returns ``{"n", "gap", "far", "smallest"}``: the sample size, the gap, how many were far,
+    and their smallest sigma_min.
+    """
+    q = random_unit_quaternions(n, seed)
+    far = surface_distances(design, surfaces, q[:, 1:]) > gap
+    sigma = smallest_singular_value(design, q)
+    return {"n": n, "gap": gap, "far": int(far.sum()), "smallest": float(sigma[far].min())}
+
+
+def scan_summary(scan: dict, gap: float = 0.05) -> dict:
+    """The zeros of a :func:`great_circle_scan` and sigma_min at them and away from them.
+
+    Returns ``{"zeros", "at_zeros", "away", "gap"}``: how many zeros, the largest sigma_min at
+    them, the smallest sigma_min farther than ``gap`` (radians) from every zero.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> r = scan_summary(great_circle_scan(paper_design(), 1, 61))
+    >>> r["at_zeros"] < 1e-9, r["away"] > 1e-3
+    (True, True)
+    """
+    roots = sorted(r for rs in scan["roots"] for r in rs)
+    at = max(v for vs in scan["sigma_at_roots"] for v in vs)
+    gaps = np.min(np.abs(scan["s"][:, None] - np.array(roots)[None, :]), axis=1)
+    return {"zeros": len(roots), "at_zeros": float(at), "away": float(scan["sigma"][gaps > gap].min()), "gap": gap}
+
+
+def design_comparison(design: Design, reference: Design) -> list:
+    """The quantities of section 3 for ``design`` beside ``reference``, with whether each is the same.
+
+    Returns
+    -------
+    list of (name, this, reference, same)
+        ``name`` one of "det B", "constant", "factors" (the ``(factor, multiplicity)`` lists;
+        "same" means the same polynomials), "types" (surface types, as lists), "position"
+        (whether det A depends on the position).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> all(same for *_, same in design_comparison(paper_design(), paper_design()))
+    True
+    """
+    def quantities(d):
+        A, B = jacobians(d)
+        c, factors = parallel_singularity(d)
+        types = [classify_quadric(s)["type"] for s in singularity_surfaces(d)]
+        return {"det B": B.det(), "constant": c, "factors": factors, "types": types,
+                "position": bool((A.free_symbols | _det_A(d).free_symbols) & set(S.position))}
+    a, b = quantities(design), quantities(reference)
+    fa, fb = [f for f, _ in a["factors"]], [f for f, _ in b["factors"]]
+    same = {"det B": sp.expand(a["det B"] - b["det B"]) == 0, "constant": sp.expand(a["constant"] - b["constant"]) == 0,
+            "factors": len(fa) == len(fb) and all(any(sp.expand(x - y) == 0 for y in fb) for x in fa),
+            "types": sorted(a["types"]) == sorted(b["types"]), "position": a["position"] == b["position"]}
+    return [(k, a[k], b[k], bool(same[k])) for k in a]
