@@ -12,7 +12,6 @@ import sympy as sp
 
 from ... import symbols as S
 from ...typeset import break_sum, sci, tex_width
-from ..atlas_records import counted
 
 __all__ = ["design_sentence", "surface_names", "factors_tex", "twist_words", "glance", "det_A_display",
            "det_A_sentence", "printed_factor_lines", "general_display", "layout_case", "general_checks",
