@@ -1794,7 +1794,7 @@ def position_independence(design: Design, rng, seed: int, n_orientations: int = 
     dict
         ``rows``: per orientation (q, mean of det(-B J), spread max - min, symbolic det A);
         ``sign_gaps``: relative differences between det(-J) and det(J); ``largest_spread``;
-        ``fd_vs_symbolic``: largest |mean - symbolic|.
+        ``fd_vs_symbolic``: the largest difference, in absolute value, between a mean and the symbolic det A.
     """
     _, B = jacobians(design)
     Bf = np.array(B.applyfunc(design.field.numeric), dtype=float)
