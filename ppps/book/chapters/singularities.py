@@ -13,12 +13,14 @@ import sympy as sp
 from ... import symbols as S
 from ...typeset import break_sum, sci, tex_width
 
-__all__ = ["design_sentence", "surface_names", "factors_tex", "twist_words", "glance", "det_A_display",
-           "det_A_sentence", "printed_factor_lines", "general_display", "layout_case", "general_checks",
-           "why_factors", "variables_sentence", "position_table", "elimination_sentence", "classification_table",
-           "quadric_sentence", "surface_types", "family_lines", "concurrency_lines", "rotation_forms_display",
-           "tilt_torsion_display", "tilt_torsion_sentence", "twist_lines", "aspects_sentence", "sigma_lines",
-           "scan_sentence", "comparison_table", "comparison_sentence", "summary", "equation", "plural"]
+__all__ = ["plural", "equation", "design_sentence", "surface_names", "factors_tex", "twist_words", "glance",
+           "det_A_display", "det_A_sentence", "printed_factor_lines", "printed_product_sentence", "design_legs",
+           "general_display", "common_sentence", "layout_values", "layout_case", "general_checks", "why_factors",
+           "variables_sentence", "position_table", "elimination_sentence", "printed_surfaces_sentence",
+           "classification_table", "surface_types", "quadric_sentence", "family_lines", "concurrency_lines",
+           "rotation_forms_display", "tilt_torsion_display", "tilt_torsion_det", "tilt_torsion_sentence",
+           "twist_lines", "aspects_sentence", "sigma_lines", "scan_sentence", "scan_labels", "comparison_table",
+           "comparison_sentence", "summary", "verdicts_note", "jacobian_A_markdown", "serial_sentence"]
 
 
 def plural(n: int, noun: str, plural_form: str | None = None) -> str:
