@@ -35,7 +35,8 @@ __all__ = ["dkm_degree",
     "distance_equations", "distance_equations_from", "leg_points_from_frames", "dkm_polynomial", "monic_quadratic_resultant",
     "DKMSolution", "direct_kinematics", "validate_actuated", "tilt_equation_coefficients",
     "count_real_solutions", "ACTUATED_NAMES", "ILL_CONDITIONED", "SelfMotionFamily", "leg_points_world", "actuated_jacobian",
-    "dkm_polynomial_coefficients", "perturbation_study",
+    "dkm_polynomial_coefficients", "perturbation_study", "same_pose", "distance_equation_check",
+    "quartic_root_check", "real_root_count", "equal_height_branches", "TILT_BRANCHES",
 ]
 
 #: the names of the six actuated joints, rho1y ... rho3z (the inputs of the direct kinematics)
@@ -113,10 +114,10 @@ def distance_equations_from(frames, edge) -> list:
 
 
 def monic_quadratic_resultant(p, q, r):
-    """Res_r(p, q) for p monic quadratic in r and q any polynomial in r (SymPy Polys).
+    """Res_T(p, q) for p monic quadratic in T (the argument ``r``) and q any polynomial in T (SymPy Polys).
 
-    With p = r^2 + B r + C, q is first reduced modulo p to P r + Q; then
-    Res_r(p, q) = Q^2 - B P Q + C P^2.  This avoids SymPy's general resultant,
+    With p = T^2 + m T + l, q is first reduced modulo p to U T + W; then
+    Res_T(p, q) = W^2 - m U W + l U^2.  This avoids SymPy's general resultant,
     which is slow on these coefficients.
 
     Parameters
@@ -149,9 +150,9 @@ def monic_quadratic_resultant(p, q, r):
     pr, qr = p.reorder(*order), q.reorder(*order)
     if pr.degree(r) != 2 or sp.Poly(p.as_expr(), r).LC() != 1:
         raise ValueError(f"p must be a monic quadratic in {r}")
-    B, C = _split_linear(pr - sp.Poly(r**2, *order), order)
-    P, Q = _split_linear(qr.rem(pr), order)
-    res = Q**2 - B * P * Q + C * P**2
+    m, l = _split_linear(pr - sp.Poly(r**2, *order), order)
+    U, W = _split_linear(qr.rem(pr), order)
+    res = W**2 - m * U * W + l * U**2
     return res.reorder(*gens)
 
 
@@ -326,13 +327,13 @@ def tilt_equation_coefficients(design: Design, actuated: dict):
     -------
     dict
         ``z``, ``r3`` (third row of R, shape (..., 2, 3): branch R33 >= 0 then R33 <= 0),
-        ``R0`` (..., 2, 3, 3), ``alpha``, ``beta`` (..., 2, 3), ``a``, ``b`` (..., 2),
+        ``R0`` (..., 2, 3, 3), ``a_i``, ``b_i`` (..., 2, 3: a_i = n_i . w_i, b_i = n_i . J w_i), ``a``, ``b`` (..., 2),
         ``d`` (...), ``tilt_ok`` (...: the heights admit a real tilt).  R = Rz(phi) R0.
 
     Notes
     -----
     The z components of C_i = R V_i + P are linear in (R31, R32, z); with the
-    horizontal components, leg i gives ``alpha_i cos(phi) + beta_i sin(phi) + n_i . (x, y) = rho_iy``.
+    horizontal components, leg i gives ``a_i cos(phi) + b_i sin(phi) + n_i . (x, y) = rho_iy``.
     The three normals n_i satisfy sum lambda_i n_i = 0, so (x, y) drops out of
     sum lambda_i (equation i), which leaves a cos(phi) + b sin(phi) = d.
 
@@ -362,12 +363,12 @@ def tilt_equation_coefficients(design: Design, actuated: dict):
     R0 = np.stack([_tilt_rotations(r3[..., 0, :], +1), _tilt_rotations(r3[..., 1, :], -1)], axis=-3)
     w = np.einsum("...bij,kj->...bki", R0, nd["V"])[..., :2]     # (..., 2, 3, 2): (R0 V_k)_xy
     Jw = np.stack([-w[..., 1], w[..., 0]], axis=-1)
-    alpha = np.einsum("...bki,ki->...bk", w, nd["n"])
-    beta = np.einsum("...bki,ki->...bk", Jw, nd["n"])
-    a = alpha @ nd["lam"]
-    b = beta @ nd["lam"]
+    a_i = np.einsum("...bki,ki->...bk", w, nd["n"])
+    b_i = np.einsum("...bki,ki->...bk", Jw, nd["n"])
+    a = a_i @ nd["lam"]
+    b = b_i @ nd["lam"]
     d = ry @ nd["lam"]
-    return {"z": z, "r3": r3, "R0": R0, "alpha": alpha, "beta": beta, "a": a, "b": b, "d": d,
+    return {"z": z, "r3": r3, "R0": R0, "a_i": a_i, "b_i": b_i, "a": a, "b": b, "d": d,
             "tilt_ok": tilt_ok, "rho_y": ry}
 
 
@@ -428,8 +429,8 @@ class SelfMotionFamily:
     design: Design
     R0: np.ndarray
     branch: str
-    _alpha: np.ndarray = field(repr=False)
-    _beta: np.ndarray = field(repr=False)
+    _a_i: np.ndarray = field(repr=False)
+    _b_i: np.ndarray = field(repr=False)
     _rho_y: np.ndarray = field(repr=False)
     _z: float = field(repr=False)
 
@@ -437,7 +438,7 @@ class SelfMotionFamily:
         """The family's pose at angle phi (a rotation by phi about the world z axis)."""
         nd = _numeric_design(self.design)
         c, s = math.cos(phi), math.sin(phi)
-        xy = nd["Npinv"] @ (self._rho_y - c * self._alpha - s * self._beta)
+        xy = nd["Npinv"] @ (self._rho_y - c * self._a_i - s * self._b_i)
         return _pose_from(_rz(phi) @ self.R0, (xy[0], xy[1], self._z))
 
     def poses(self, n: int = 12) -> list:
@@ -545,11 +546,11 @@ def direct_kinematics(design: Design, actuated: dict, tol: float = SELF_MOTION_T
     poses, families = [], []
     for k, name in enumerate(("R33 >= 0", "R33 <= 0")):
         a, b, d = float(t["a"][k]), float(t["b"][k]), float(t["d"])
-        alpha, beta, R0 = t["alpha"][k], t["beta"][k], t["R0"][k]
+        a_i, b_i, R0 = t["a_i"][k], t["b_i"][k], t["R0"][k]
         r = math.hypot(a, b)
         if r < tiny:
             if abs(d) < tiny:
-                families.append(SelfMotionFamily(design, R0, name, alpha, beta, t["rho_y"], float(t["z"])))
+                families.append(SelfMotionFamily(design, R0, name, a_i, b_i, t["rho_y"], float(t["z"])))
             continue
         if abs(d) > r + tiny:
             continue
@@ -557,7 +558,7 @@ def direct_kinematics(design: Design, actuated: dict, tol: float = SELF_MOTION_T
         half = math.acos(max(-1.0, min(1.0, d / r)))
         for phi in {base + half, base - half} if half > 0 else {base}:
             c, s = math.cos(phi), math.sin(phi)
-            xy = nd["Npinv"] @ (t["rho_y"] - c * alpha - s * beta)
+            xy = nd["Npinv"] @ (t["rho_y"] - c * a_i - s * b_i)
             pose = _pose_from(_rz(phi) @ R0, (xy[0], xy[1], float(t["z"])))
             if not any(_same_pose(pose, p) for p in poses):
                 poses.append(pose)
@@ -620,10 +621,15 @@ def _coefficient_functions(design):
 
 
 def dkm_polynomial_coefficients(design: Design, actuated: dict) -> np.ndarray:
-    """Numeric coefficients (highest degree first) of the DKM polynomial at actuated values (vectorized)."""
+    """Numeric coefficients (highest degree first) of the DKM polynomial at actuated values (vectorized).
+
+    Complex actuated values (points of a self-motion component without real points) give complex
+    coefficients.
+    """
     _check_design(design)
-    arrs = np.broadcast_arrays(*(np.asarray(actuated[k], dtype=float) for k in ACTUATED_NAMES))
-    return np.stack([np.broadcast_to(np.asarray(c, dtype=float), arrs[0].shape)
+    kind = complex if any(np.iscomplexobj(actuated[k]) for k in ACTUATED_NAMES) else float
+    arrs = np.broadcast_arrays(*(np.asarray(actuated[k], dtype=kind) for k in ACTUATED_NAMES))
+    return np.stack([np.broadcast_to(np.asarray(c, dtype=kind), arrs[0].shape)
                      for c in _coefficient_functions(design)(*arrs)], axis=-1)
 
 
@@ -659,3 +665,121 @@ def perturbation_study(design: Design, base: dict, direction: dict, eps_values) 
                     "conditions": [float(np.linalg.cond(actuated_jacobian(design, p))) for p in sol.poses],
                     "coefficients": coeffs, "roots": roots})
     return out
+
+
+def same_pose(p: dict, q: dict, tol: float = 1e-7) -> bool:
+    """Whether two poses agree to ``tol``, identifying the quaternions q and -q.
+
+    Examples
+    --------
+    >>> p = dict(x=0.1, y=0.0, z=0.0, q1=0.0, q2=0.6, q3=0.8, q4=0.0)
+    >>> same_pose(p, dict(p, q2=-0.6, q3=-0.8)), same_pose(p, dict(p, x=0.2))
+    (True, False)
+    """
+    s = 1.0 if abs(p["q1"] - q["q1"]) + abs(p["q2"] - q["q2"]) < 1e-6 else -1.0
+    return (all(abs(p[k] - q[k]) < tol for k in "xyz")
+            and all(abs(p[k] - s * q[k]) < tol for k in ("q1", "q2", "q3", "q4")))
+
+
+def distance_equation_check(design: Design, rng, n: int) -> dict:
+    """Eq. (18) checked: the distance equations as identities of the pose, and numerically.
+
+    Returns
+    -------
+    dict
+        ``remainders`` (each equation, the joints written as functions of the pose, reduced
+        modulo the unit norm and in the design's field: all zero when Eq. (18) holds), ``residual``
+        (largest residual after inverse kinematics at ``n`` random poses of
+        :func:`ppps.kinematics.random_poses`), ``monic`` (each equation is monic in each passive
+        joint it contains).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> c = distance_equation_check(paper_design(), np.random.default_rng(0), 3)
+    >>> c["remainders"], c["residual"] < 1e-12, c["monic"]
+    ([0, 0, 0], True, True)
+    """
+    from .algebra import reduce_unit_norm
+    from .geometry import vertices_in_leg_frames
+    from .kinematics import random_poses
+    K = design.field
+    dist = distance_equations(design)
+    legs = vertices_in_leg_frames(design)
+    pose_subs = {S.rho[i][a]: legs[i - 1][k] for i in (1, 2, 3) for k, a in enumerate("xyz")}
+    remainders = [K.reduce(reduce_unit_norm(K.to_generator(e.subs(pose_subs)))) for e in dist]
+    monic = all(K.reduce(K.to_generator(sp.Poly(e, v).LC())) == 1
+                for e in dist for v in S.passive if v in e.free_symbols)
+    f = sp.lambdify(S.joints, [K.numeric(e) for e in dist])
+    residual = max((float(np.max(np.abs(f(*(inverse_kinematics(design, p)[str(s)] for s in S.joints)))))
+                    for p in random_poses(rng, n)), default=0.0)
+    return {"remainders": remainders, "residual": residual, "monic": monic}
+
+
+def quartic_root_check(design: Design, rng, n: int) -> dict:
+    """The DKM polynomial against the solver at ``n`` random poses: no extraneous factor (§2.2).
+
+    At each pose (:func:`ppps.kinematics.random_poses`): whether :func:`direct_kinematics` of its
+    actuated values recovers it, the polynomial at the pose's rho_1x (relative to its largest
+    coefficient) and its leading coefficient; where the solver finds four real modes, whether the
+    monic polynomial equals the product of (rho_1x - rho_1x of mode k) over the modes (compared by
+    coefficients, well conditioned even when two modes share their rho_1x).
+
+    Returns
+    -------
+    dict
+        ``recovered`` (poses recovered), ``vanish`` (largest relative value at a pose's rho_1x),
+        ``four_mode_cases``, ``matched`` (four-mode cases whose roots are the modes'),
+        ``lc_min`` (smallest absolute leading coefficient), ``n``.
+    """
+    from .kinematics import random_poses
+    out = {"recovered": 0, "four_mode_cases": 0, "matched": 0, "vanish": 0.0, "lc_min": math.inf, "n": n}
+    for pose in random_poses(rng, n):
+        ik = inverse_kinematics(design, pose)
+        act = {k: ik[k] for k in ACTUATED_NAMES}
+        sol = direct_kinematics(design, act)
+        out["recovered"] += any(same_pose(pose, p) for p in sol.poses)
+        c = dkm_polynomial_coefficients(design, act)
+        out["lc_min"] = min(out["lc_min"], abs(float(c[0])))
+        out["vanish"] = max(out["vanish"], abs(float(np.polyval(c, ik["rho1x"]))) / float(np.abs(c).max()))
+        if len(sol.poses) == 4:
+            out["four_mode_cases"] += 1
+            monic_p = c / c[0]
+            from_modes = np.poly([j["rho1x"] for j in sol.joints])
+            out["matched"] += bool(np.allclose(from_modes, monic_p, rtol=1e-6, atol=1e-9 * np.abs(monic_p).max()))
+    return out
+
+
+def real_root_count(record: dict) -> int:
+    """How many of a :func:`perturbation_study` record's polynomial roots are real (to 10⁻⁸, relative)."""
+    r = np.asarray(record["roots"])
+    return int(np.sum(np.abs(np.imag(r)) < 1e-8 * (1 + np.abs(r))))
+
+
+#: the two tilt branches of :func:`tilt_equation_coefficients`, in its order
+TILT_BRANCHES = ("upright", "flipped")
+
+
+def equal_height_branches(design: Design, height: float = 0.37, tol: float = SELF_MOTION_TOLERANCE) -> dict:
+    """Why equal heights degenerate (§2.2, after Eq. (19)): the size of (a, b) on each horizontal branch.
+
+    At equal heights both tilt branches are horizontal and a, b are constants of the layout; a branch
+    with a = b = 0 (below ``tol`` times the edge) gives no mode when d != 0 and a self-motion when d = 0.
+
+    Returns
+    -------
+    dict
+        ``r`` (sqrt(a^2 + b^2) on the upright and flipped branches) and ``degenerate`` (the names of the
+        branches where it vanishes).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> equal_height_branches(paper_design())["degenerate"]
+    ['flipped']
+    """
+    act = {**dict.fromkeys(ACTUATED_NAMES, 0.0), "rho1z": height, "rho2z": height, "rho3z": height}
+    t = tilt_equation_coefficients(design, act)
+    r = np.hypot(t["a"], t["b"])
+    return {"r": [float(v) for v in r],
+            "degenerate": [TILT_BRANCHES[m] for m in range(2) if r[m] < tol * float(design.edge)]}

@@ -19,18 +19,22 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass
 
+import numpy as np
 import sympy as sp
 
 from . import symbols as S
 from .design import Design, require_design
-from .dkm import dkm_polynomial
+from .dkm import ACTUATED_NAMES, direct_kinematics, dkm_polynomial, dkm_polynomial_coefficients, same_pose
 from .numberfield import time_budget
 
 __all__ = ["self_motion_conditions", "self_motion_union", "SelfMotionComponent", "planar_invariants", "PlanarInvariants",
            "component_point", "real_zero_set_of_form",
            "solution_components", "cardanic_family", "family_residuals", "cardanic_geometry", "locus_values",
            "horizontal_component", "cardanic_numeric", "cardanic_drawing", "fit_circle", "axes_concurrency_condition",
-           "restricted_polynomial", "dropped_condition_polynomials"]
+           "restricted_polynomial", "dropped_condition_polynomials", "equal_height_polynomial", "generator_matrix",
+           "check_component", "concurrency_remainders", "axes_angles", "home_solution_set", "measured_motions",
+           "exact_cardanic_motion", "cardanic_deviation", "figure_base", "slice_locus", "solution_map_slices",
+           "solution_map_agreement"]
 
 
 def real_zero_set_of_form(form, variables):
@@ -257,7 +261,7 @@ def _shape_solution(kept, X, Y, K):
         a_over_y = sp.expand(sp.Poly(a_over_y, W).as_expr().subs(W, w))
         a_over_y = _reduce_delta(a_over_y, delta, Delta, K)
         w = _reduce_delta(w, delta, Delta, K)
-        tau = sp.Symbol("xi_+" if sd == 1 else "xi_-")   # the book's ξ₊, ξ₋ (τ is the solver's tolerance)
+        tau = sp.Symbol("xi_+" if sd == 1 else "xi_-")   # the book's ξ₊, ξ₋
         definitions = {delta: sp.sqrt(K.from_generator(Delta)), tau: sp.sqrt(K.from_generator(w))}
         for sy in (1, -1):
             Y0 = sy * tau
@@ -576,7 +580,7 @@ def _reader_form(v, K):
 # ---------------------------------------------------------------------------
 # The Cardanic family, symbolically (components of horizontal platforms)
 # ---------------------------------------------------------------------------
-#: cos and sin of the half angle t of the family (the platform turns by 2 t about z).
+#: cos and sin of the half angle ϑ of the family (the platform turns by 2ϑ about z).
 c_t, s_t = sp.symbols("c_t s_t", real=True)
 #: The common height of the three legs on a self-motion component of horizontal platforms.
 h = sp.Symbol("h", real=True)
@@ -584,7 +588,7 @@ h = sp.Symbol("h", real=True)
 
 def _circle_reduce(expr, K=None):
     """Remainder modulo c_t^2 + s_t^2 - 1 (and the field's minimal polynomial): zero iff the
-    expression vanishes for every angle t."""
+    expression vanishes for every angle ϑ (c_t = cos ϑ, s_t = sin ϑ)."""
     expr = sp.expand(expr if K is None else K.to_generator(expr))
     if expr == 0:
         return sp.Integer(0)
@@ -671,7 +675,7 @@ def cardanic_family(design: Design, component: SelfMotionComponent | None = None
     one of :func:`ppps.self_motion_conditions`), written with :func:`locus_values` (one
     rho_iy eliminated by the concurrency condition, all heights h), the constraint
     equations are solved for the position with the orientation q = (0, c_t, s_t, 0)
-    (flipped) or (c_t, 0, 0, s_t) (upright), c_t = cos t, s_t = sin t.  The family is kept
+    (flipped) or (c_t, 0, 0, s_t) (upright), c_t = cos ϑ, s_t = sin ϑ.  The family is kept
     only if all six equations then hold identically modulo c_t^2 + s_t^2 = 1.
 
     Returns
@@ -974,3 +978,305 @@ def dropped_condition_polynomials(design: Design, component: SelfMotionComponent
         out.append((cond, {a: design.field.from_generator(b) for a, b in sol.items()},
                     restricted_polynomial(design, kept)))
     return out
+
+
+# ---------------------------------------------------------------------------
+# Checks of the chapter on the direct kinematics (section 2.2), for any design
+# ---------------------------------------------------------------------------
+_HEIGHTS = (S.rho1z, S.rho2z, S.rho3z)
+
+
+def equal_height_polynomial(design: Design) -> dict:
+    """Eq. (19): the DKM polynomial at zero heights, and whether a common height h changes it.
+
+    Returns
+    -------
+    dict
+        ``polynomial`` (at rho_iz = 0, an expression in rho_1x), ``poly`` (the same as a Poly in
+        rho_1x), ``height_free`` (the polynomial at rho_iz = h minus the one at 0 reduces to zero),
+        ``common_factor`` (of its coefficients, monic, 1 when none), ``concurrency`` (d), and
+        ``vanishes_on_concurrency`` (every coefficient vanishes where also d = 0),
+        ``leading_at_common_height`` (the leading coefficient of D at equal heights, reduced).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> q = equal_height_polynomial(paper_design())
+    >>> q["poly"].degree(), q["height_free"], q["vanishes_on_concurrency"], q["leading_at_common_height"]
+    (2, True, True, 0)
+    """
+    K = design.field
+    P = dkm_polynomial(design)
+    at_zero = sp.expand(P.as_expr().subs(dict.fromkeys(_HEIGHTS, 0)))
+    at_h = sp.expand(P.as_expr().subs(dict.fromkeys(_HEIGHTS, h)))
+    poly = sp.Poly(at_zero, S.rho1x)
+    common = sp.Integer(0)
+    for c in (K.to_generator(c) for c in poly.all_coeffs()):
+        common = sp.gcd(common, c) if c != 0 else common
+    free = sorted(common.free_symbols - {K.generator}, key=str)
+    common = sp.factor(K.from_generator(sp.Poly(common, *free).monic().as_expr())) if free else sp.Integer(1)
+    d = planar_invariants(design).concurrency
+    return {"polynomial": at_zero, "poly": poly, "height_free": K.reduce(K.to_generator(at_h - at_zero)) == 0,
+            "common_factor": common, "concurrency": d,
+            "vanishes_on_concurrency": all(c == 0 for c in restricted_polynomial(design, [d, *_HEIGHTS])),
+            "leading_at_common_height": K.reduce(K.to_generator(sp.expand(P.all_coeffs()[0].subs(
+                dict.fromkeys(_HEIGHTS, h)))))}
+
+
+def generator_matrix(design: Design, component: SelfMotionComponent) -> tuple:
+    """Numeric (A, b), complex, with the component's generators = A @ actuated + b (they are linear)."""
+    gens = [sp.expand(design.field.numeric(g)) for g in component.exact_generators()]
+    A = np.array([[complex(sp.N(g.coeff(s), 20)) for s in S.actuated] for g in gens])
+    b = np.array([complex(sp.N(g.subs({s: 0 for s in S.actuated}), 20)) for g in gens])
+    return A, b
+
+
+def check_component(design: Design, component: SelfMotionComponent, rng, n: int = 5, step: float = 1e-3) -> dict:
+    """One self-motion component checked (§2.2): infinite fibres on it, finite ones off it, D = 0 on it.
+
+    On a real component, ``n`` random points (:func:`component_point`) must carry a positive-dimensional
+    fibre of :func:`ppps.direct_kinematics`, and each moved off it by ``step`` along each generator
+    must not.  The DKM polynomial must vanish on the component: proved by substitution and reduction
+    in the field when the generators are exact in it (and then each generator is needed: without it
+    the polynomial is not zero), otherwise measured at ``n`` numeric (complex) points.
+
+    Returns
+    -------
+    dict
+        ``real``, ``independent`` (the generators are independent linear equations), ``on``, ``off``,
+        ``off_total``, ``n``, ``exact`` (proved rather than measured), ``vanishes``, ``size`` (largest
+        coefficient at the measured points; 0 when exact), ``needed`` (for each generator whether it
+        is needed, for a real exact component; else None).
+    """
+    A, b = generator_matrix(design, component)
+    out = {"real": component.real, "n": n, "on": 0, "off": 0, "off_total": 0, "needed": None, "size": 0.0,
+           "independent": np.abs(A.imag).max() < 1e-12 and np.linalg.matrix_rank(A.real) == len(A),
+           "exact": not component.constants}
+    if component.real:
+        pinv = np.linalg.pinv(A.real)
+        for _ in range(n):
+            pt = component_point(design, component, rng)
+            out["on"] += direct_kinematics(design, pt).positive_dimensional
+            x = np.array([pt[s] for s in ACTUATED_NAMES])
+            for e in np.eye(len(A)) * step:
+                out["off_total"] += 1
+                out["off"] += not direct_kinematics(design, dict(zip(ACTUATED_NAMES, x + pinv @ e))).positive_dimensional
+    if out["exact"]:
+        out["vanishes"] = all(r == 0 for r in restricted_polynomial(design, component.generators))
+        if component.real:
+            out["needed"] = [any(r != 0 for r in rest) for _, _, rest in dropped_condition_polynomials(design, component)]
+        return out
+    points = []
+    for _ in range(n):
+        x = rng.uniform(-0.5, 0.5, 6).astype(complex)
+        points.append(x - np.linalg.pinv(A) @ (A @ x + b))
+    out["size"] = max(float(np.max(np.abs(dkm_polynomial_coefficients(design, dict(zip(ACTUATED_NAMES, x))))))
+                      for x in points)
+    out["vanishes"] = out["size"] < 1e-9
+    return out
+
+
+def concurrency_remainders(design: Design, conditions) -> list:
+    """For each component: the concurrency condition minus the multiple of its first generator that
+    matches one rho_iy coefficient, reduced in the field (all zero: concurrency is a condition of every
+    component, the concurrent-axes remark of §2.2)."""
+    K = design.field
+    conc = axes_concurrency_condition(design)[1]
+    out = []
+    for c in conditions:
+        g = c.generators[0]
+        v = next(s for s in (S.rho1y, S.rho2y, S.rho3y) if g.has(s))
+        ratio = sp.Poly(conc, *S.actuated).coeff_monomial(v) / sp.Poly(g, *S.actuated).coeff_monomial(v)
+        out.append(K.reduce(K.to_generator(sp.expand(conc - ratio * g))))
+    return out
+
+
+def axes_angles(design: Design) -> dict:
+    """The angles between the passive axes (§2.2): directed, from axis 1 to 2, 2 to 3 and 3 to 1
+    (differences of the leg angles modulo 360°), and as undirected lines (between 0° and 90°).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> a = axes_angles(paper_design())
+    >>> a["directed"], a["lines"], a["parallel"]
+    ([120, 120, 120], [60, 60, 60], False)
+    """
+    th = [sp.nsimplify(a) for a in design.leg_angles_deg]
+    directed = [sp.Mod(th[j] - th[i], 360) for i, j in ((0, 1), (1, 2), (2, 0))]
+    return {"directed": directed, "lines": [sp.Min(x % 180, 180 - x % 180) for x in directed],
+            "parallel": any(a == 0 for a in axes_concurrency_condition(design)[2])}
+
+
+def home_solution_set(design: Design) -> dict:
+    """The complete solution set at the home actuated values rho_iy = rho_iz = 0 (§2.2), exact and numeric.
+
+    Returns
+    -------
+    dict
+        ``pieces`` (:func:`solution_components` at the home values, in order), ``isolated`` (one dict
+        per real isolated mode: ``exact``, ``float``, ``r33``, ``is_home`` (it is the pose of Figure 1),
+        in the order of the pieces), ``families`` (the pieces of dimension >= 1), ``home_pose``
+        (Figure 1's pose, floats), ``home_is_solution`` (that pose has these actuated values),
+        ``home_isolated`` (it is one of the isolated modes), ``numeric`` (:func:`ppps.direct_kinematics`
+        at the home values).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> s = home_solution_set(paper_design())
+    >>> len(s["families"]), len(s["isolated"]), s["home_isolated"], s["numeric"].positive_dimensional
+    (1, 2, True, True)
+    """
+    from .kinematics import home_pose, inverse_kinematics
+    pieces = solution_components(design, dict.fromkeys(ACTUATED_NAMES, 0))
+    home = {k: float(design.field.numeric(v)) for k, v in home_pose(design).items()}
+    ik = inverse_kinematics(design, home)
+    isolated = [{"exact": p, "float": fl, "r33": r33, "is_home": same_pose(fl, home, 1e-9)}
+                for c in pieces if c["dimension"] == 0 for p, fl, r33 in zip(c["points"], c["float_points"], c["r33"])]
+    return {"pieces": pieces, "isolated": isolated, "families": [c for c in pieces if c["dimension"] >= 1],
+            "home_pose": home, "home_is_solution": max(abs(ik[k]) for k in ACTUATED_NAMES) < 1e-9,
+            "home_isolated": any(p["is_home"] for p in isolated),
+            "numeric": direct_kinematics(design, dict.fromkeys(ACTUATED_NAMES, 0.0))}
+
+
+def measured_motions(design: Design, conditions, rng, phis) -> list:
+    """The planar motion of each real self-motion component, measured (:func:`cardanic_numeric`).
+
+    At one random point of each real component (:func:`component_point`): the rolling-circle radius r,
+    the fits of both centrodes, the distance of the fixed centrode's centre from the common point O,
+    the largest distance of a vertex from its axis and the inverse-kinematics error of the sampled
+    modes; the motion counts as Cardanic when every deviation is below 10⁻⁶ (times the edge if larger).
+
+    Returns
+    -------
+    list of dict
+        ``k`` (the component's number, from 1), ``component``, ``point``, ``num``, ``dev`` (the
+        deviations by name), ``ik``, ``r`` (moving centrode radius), ``R`` (fixed centrode radius),
+        ``cardanic``.
+    """
+    from .kinematics import inverse_kinematics
+    out = []
+    for k, c in enumerate(conditions, start=1):
+        if not c.real:
+            continue
+        pt = component_point(design, c, rng)
+        num = cardanic_numeric(design, pt, phis)
+        (cf, rf, resf), (cm, rm, resm) = num["fixed_fit"], num["moving_fit"]
+        dev = {"fixed centrode fit": resf, "moving centrode fit": resm,
+               "|centre - O|": float(np.linalg.norm(cf - np.asarray(num["O"]))),
+               "R_fixed - 2 r": abs(rf - 2 * rm), "n_i.(C_i - O)": float(np.max(np.abs(num["axis_offsets"])))}
+        ik = max(max(abs(inverse_kinematics(design, p)[a] - pt[a]) for a in ACTUATED_NAMES) for p in num["poses"])
+        out.append({"k": k, "component": c, "point": pt, "num": num, "dev": dev, "ik": ik, "r": rm, "R": rf,
+                    "cardanic": max(dev.values()) < 1e-6 * max(1.0, float(design.edge))})
+    return out
+
+
+def exact_cardanic_motion(design: Design, component: SelfMotionComponent) -> dict:
+    """The family of a horizontal component solved exactly, and whether it is exactly Cardanic (§2.2).
+
+    Exactly Cardanic: the six constraint equations vanish on the family (:func:`family_residuals`), the
+    centroid G stays at the circumradius r = e/√3 from O, the instantaneous centre at 2r from O and at r
+    from the centroid in the platform, and every vertex on its axis (:func:`cardanic_geometry`).
+
+    Returns
+    -------
+    dict
+        ``kind`` and ``family`` (:func:`cardanic_family`), ``residuals``, ``geometry``, ``holds``.
+    """
+    kind, fam = cardanic_family(design, component)
+    residuals = family_residuals(design, component)
+    geo = cardanic_geometry(design, component)
+    rc2 = geo["circumradius2"]
+    holds = (all(r == 0 for r in residuals) and geo["centre_radius2"] == rc2 and geo["fixed_centrode_radius2"] == 4 * rc2
+             and geo["moving_centrode_radius2"] == rc2 and geo["axis_offsets"] == [0, 0, 0]
+             and geo["third_normal_check"] == 0)
+    return {"kind": kind, "family": fam, "residuals": residuals, "geometry": geo, "holds": holds}
+
+
+def cardanic_deviation(design: Design, actuated: dict, phis) -> dict:
+    """How far the family at ``actuated`` is from a Cardanic motion of radius r (largest deviations):
+    ``|G-O| - r``, ``|I-O| - 2r`` and ``n_i.(C_i - O)`` over the angles ``phis``."""
+    num = cardanic_numeric(design, actuated, phis)
+    O, r = np.asarray(num["O"]), num["circumradius"]
+    return {"|G-O| - r": float(np.max(np.abs(np.linalg.norm(num["G"] - O, axis=1) - r))),
+            "|I-O| - 2r": float(np.max(np.abs(np.linalg.norm(num["I"] - O, axis=1) - 2 * r))),
+            "n_i.(C_i - O)": float(np.max(np.abs(num["axis_offsets"])))}
+
+
+def figure_base(design: Design, component: SelfMotionComponent, numeric_home, rng) -> tuple:
+    """Actuated values at which to draw a component's self-motion (Figure 2): the home values when the
+    solver finds a family of that component's tilt sign there, else a random point of the component.
+
+    Returns
+    -------
+    (bool, dict)
+        Whether the home values are used, and the actuated values (floats).
+    """
+    tilt = component.tilt[2]
+    down = tilt is not None and float(design.field.numeric(_substitute(tilt, dict(component.constants)))) < 0
+    at_home = numeric_home.positive_dimensional and any(
+        f.branch == ("R33 <= 0" if down else "R33 >= 0") for f in numeric_home.families)
+    return at_home, (dict.fromkeys(ACTUATED_NAMES, 0.0) if at_home else component_point(design, component, rng))
+
+
+def slice_locus(design: Design, components, base: dict, names: tuple, u, span: float) -> list:
+    """Where the plane of actuated values through ``base`` in which only the joints ``names`` = (u, v)
+    vary meets the given real components: a list of (u values, v values), a point or a line.
+
+    ``u`` gives the abscissae of a line; a line u = const is drawn over v within ``span`` of base[v].
+    """
+    out = []
+    iu, iv = ACTUATED_NAMES.index(names[0]), ACTUATED_NAMES.index(names[1])
+    x0 = np.array([base[a] for a in ACTUATED_NAMES])
+    for c in components:
+        A, b = generator_matrix(design, c)
+        A = A.real
+        rhs = -(b.real + A @ x0 - A[:, iu] * x0[iu] - A[:, iv] * x0[iv])
+        M = A[:, [iu, iv]]
+        sol, *_ = np.linalg.lstsq(M, rhs, rcond=None)
+        if np.abs(M @ sol - rhs).max() > 1e-9:
+            continue
+        rank = np.linalg.matrix_rank(M, tol=1e-9)
+        if rank == 2:
+            out.append((np.array([sol[0]]), np.array([sol[1]])))
+        elif rank == 1:
+            row = M[np.argmax(np.abs(M).sum(axis=1))]
+            if abs(row[1]) > 1e-9:
+                out.append((u, sol[1] + (sol[0] - u) * row[0] / row[1]))
+            else:
+                out.append((np.full(len(u), sol[0]), np.linspace(base[names[1]] - span, base[names[1]] + span, len(u))))
+    return out
+
+
+def solution_map_slices(design: Design, base: dict, components, n: int) -> list:
+    """The number of real assembly modes (:func:`ppps.dkm.count_real_solutions`, -1 for a self-motion)
+    on two n x n slices of the actuated space through ``base``: (rho1y, rho1z) and (rho1y, rho2y).
+
+    Returns
+    -------
+    list of dict
+        Per slice: ``names`` (the two joints), ``u``, ``v`` (the axes), ``counts`` (n x n, rows along v),
+        ``locus`` (:func:`slice_locus` of the real ``components``).
+    """
+    from .dkm import count_real_solutions
+    e = float(design.edge)
+    out = []
+    for names, half in ((("rho1y", "rho1z"), 1.2 * e), (("rho1y", "rho2y"), 2.2 * e)):
+        u = base[names[0]] + np.linspace(-2.2 * e, 2.2 * e, n)
+        v = base[names[1]] + np.linspace(-half, half, n)
+        U, V = np.meshgrid(u, v)
+        out.append({"names": names, "u": u, "v": v, "counts": count_real_solutions(design, dict(base, **{names[0]: U, names[1]: V})),
+                    "locus": slice_locus(design, components, base, names, u, 2.2 * e)})
+    return out
+
+
+def solution_map_agreement(design: Design, base: dict, slice_: dict, rng, n: int = 60) -> int:
+    """At how many of ``n`` random grid points of a slice the vectorised count equals the scalar solver's."""
+    i_j = rng.integers(0, len(slice_["u"]), size=(n, 2))
+    a, b = slice_["names"]
+    agree = 0
+    for i, j in i_j:
+        s = direct_kinematics(design, dict(base, **{a: slice_["u"][j], b: slice_["v"][i]}))
+        agree += int(slice_["counts"][i, j]) == (-1 if s.positive_dimensional else len(s.poses))
+    return agree
