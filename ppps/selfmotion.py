@@ -34,7 +34,7 @@ __all__ = ["self_motion_conditions", "self_motion_union", "SelfMotionComponent",
            "restricted_polynomial", "dropped_condition_polynomials", "equal_height_polynomial", "generator_matrix",
            "check_component", "concurrency_remainders", "axes_angles", "home_solution_set", "measured_motions",
            "exact_cardanic_motion", "cardanic_deviation", "figure_base", "slice_locus", "solution_map_slices",
-           "solution_map_agreement"]
+           "solution_map_agreement", "sigma_cofactors"]
 
 
 def real_zero_set_of_form(form, variables):
@@ -1280,3 +1280,19 @@ def solution_map_agreement(design: Design, base: dict, slice_: dict, rng, n: int
         s = direct_kinematics(design, dict(base, **{a: slice_["u"][j], b: slice_["v"][i]}))
         agree += int(slice_["counts"][i, j]) == (-1 if s.positive_dimensional else len(s.poses))
     return agree
+
+
+def sigma_cofactors(poly, form=None) -> tuple:
+    """The coefficients of a polynomial divided by form², form = rho1y + rho2y + rho3y by default
+    (the paper's remark after Eq. (19)), factored, and the coefficients where form = 0 (solved for rho3y).
+
+    Examples
+    --------
+    >>> x = sp.Symbol("x"); s = S.rho1y + S.rho2y + S.rho3y
+    >>> sigma_cofactors(sp.Poly(s**2 * x**2 + 3 * s**2, x))
+    ([1, 0, 3], [0, 0, 0])
+    """
+    form = S.rho1y + S.rho2y + S.rho3y if form is None else form
+    solved = sp.solve(form, S.rho3y)[0]
+    return ([sp.factor(sp.cancel(c / form**2)) for c in poly.all_coeffs()],
+            [sp.expand(c.subs(S.rho3y, solved)) for c in poly.all_coeffs()])

@@ -11,7 +11,10 @@ __all__ = ["design_sentence", "distance_text", "quartic_text", "equal_heights_te
            "component_heading", "components_text", "component_table", "home_pieces", "home_text", "axes_text",
            "posture_text", "motion_table", "motion_text", "family_orientation", "cardanic_text",
            "perturbation_table", "perturbation_text", "map_text", "checks_list", "summary_text", "BRANCH",
-           "yes", "tex_or_size", "orientation", "design_name", "roots_text", "math_block", "cardanic_read_off", "exact_family_intro"]
+           "yes", "tex_or_size", "orientation", "PRINTED", "eq19_reason", "equal_heights_reason", "eq19_display", "equation",
+           "quartic_failures", "component_failures", "home_failures", "perturbation_failures", "map_failures",
+           "distance_failures", "height_failures", "motion_failures", "components_markdown", "fig2_text", "map_panels",
+           "page_checks", "exact_family_text", "perturbation_directions", "design_name", "roots_text", "math_block", "cardanic_read_off", "exact_family_intro"]
 
 #: the tilt branches of the self-motion components in words
 BRANCH = {"flipped": "flipped horizontal platforms ($R_{33}=-1$)", "upright": "upright horizontal platforms ($R_{33}=1$)",
@@ -429,3 +432,255 @@ def exact_family_intro(branch: str) -> str:
     return (f"The {branch} component consists of horizontal platforms, so its family can be solved exactly: on it "
             "(one $\\rho_{iy}$ eliminated by the concurrency condition, all heights $h$) the constraint equations are "
             f"solved with the orientation {family_orientation(branch)} (the platform turns by $2\\vartheta$ about $z$):")
+
+
+#: The fixed words of the verdicts against the print (paper's design only): reason and remark by item id.
+PRINTED = {
+    "eq-18": dict(reason="Each squared distance condition reduces to zero modulo the unit norm once the joints are "
+                         "written as functions of the pose."),
+    "claim-dkm-quartic": dict(
+        reason="The eliminated polynomial has degree four in $\\rho_{1x}$, with no extraneous factor, and its four "
+               "roots are the four modes' $\\rho_{1x}$ wherever four real modes exist; its leading coefficient, "
+               "$9$ times the square of $\\rho_{1z}^2+\\rho_{2z}^2+\\rho_{3z}^2-\\rho_{1z}\\rho_{2z}-\\rho_{1z}\\rho_{3z}"
+               "-\\rho_{2z}\\rho_{3z}$, vanishes at equal heights, where the quartic degenerates as the paper says."),
+    "claim-quadratic-vanishes": dict(reason="Every coefficient is $\\Sigma^2$ times a cofactor, so all vanish on $\\Sigma = 0$."),
+    "claim-self-motion-conditions": dict(
+        reason="One component, whose reduced Groebner basis equals that of the three printed conditions."),
+    "claim-home-infinite": dict(
+        reason="At $\\rho_{iy}=\\rho_{iz}=0$ the exact solution set contains a one-parameter family of flipped platforms."),
+    "claim-concurrent-axes": dict(
+        reason="The concurrency condition is a nonzero multiple of $\\rho_{1y}+\\rho_{2y}+\\rho_{3y}$ and a "
+               "generator of the self-motion component.",
+        remark="Loosely worded: concurrency is necessary but not sufficient (the heights must also be equal), and the "
+               "angle $2\\pi/3$ is the directed angle between the axes' directions, which holds for every input of "
+               "this design (as lines they meet at $60^\\circ$). The axes meet in one point exactly when "
+               "$\\rho_{1y}+\\rho_{2y}+\\rho_{3y} = 0$, and only the flipped platform moves (the upright assembly "
+               "modes with the same inputs are isolated)"),
+    "claim-cardanic": dict(
+        reason="Exactly on the flipped family, the centroid circles $O$ at distance $r$ and the instantaneous centre "
+               "stays at $2r$ from $O$ and at $r$ from the centroid in the platform, $r=e/\\sqrt3$."),
+    "fig-2": dict(
+        reason="The paper's source has no image for Figure 2; the postures are drawn from the computed family at the "
+               "home actuated values $\\rho_{iy}=\\rho_{iz}=0$ of §2.2, where the flipped platforms ($q_1=q_4=0$) "
+               "are assembly modes, and they match the caption's Cardanic motion.",
+        remark="The paper uses \"home\" for two things: the pose of Figure 1 ($x = 1/\\sqrt3$, $q = (1, 0, 0, 0)$) "
+               "and the actuated values $\\rho_{iy}=\\rho_{iz}=0$ of §2.2; Figure 2's motion starts from the second, "
+               "not from the first. At those actuated values the upright pose of Figure 1 is an isolated assembly "
+               "mode (as is its half-turn about $z$), apart from the family of flipped platforms $q_1 = q_4 = 0$, "
+               "$q_2^2 + q_3^2 = 1$ that Figure 2 shows."),
+    "claim-numerical-miss": dict(
+        reason="Just off the conditions the solvers see finite solution sets with no trace of the family.",
+        remark="Loosely worded: a numerical solver does not only miss the self-motion, it can also report one that is "
+               "not there (a tolerance-based test), and at exactly representable inputs such as the home values the "
+               "conditions are met exactly. "
+               "Near the conditions the DKM has 2 or 4 isolated real solutions, some ill-conditioned (the condition "
+               "number grows like $1/\\varepsilon^2$ when the heights differ by $\\varepsilon$), and a root finder shows "
+               "no trace of the family; a tolerance-based test errs the other way (it reports a self-motion for heights "
+               "within about $10^{-5}$); and at exactly representable inputs such as the home values the conditions "
+               "hold exactly in floating point, where a polynomial-based solver meets an identically zero polynomial "
+               "rather than missing the self-motion"),
+}
+
+
+def eq19_reason(comparison) -> str:
+    """Why Eq. (19) gets its verdict: the constant between the printed and the derived quadratic."""
+    if comparison.verdict == "up to normalisation":
+        return f"The printed quadratic is ${sp.latex(comparison.constant)}$ times the derived one."
+    return "The printed quadratic equals the derived one."
+
+
+def equal_heights_reason(height_free: bool) -> str:
+    """Why the equal-heights remark gets its verdict."""
+    if height_free:
+        return ("The polynomial at a common height $h$ minus the one at zero heights reduces to zero, so at the home "
+                "values $\\rho_{iy} = 0$, where the paper makes the statement, any equal heights give the same "
+                "infinite solution set.")
+    return "The polynomial at a common height $h$ differs from the one at zero heights."
+
+
+def eq19_display(comparison, cofactors) -> tuple:
+    """The comparison with the printed Eq. (19) and the cofactors of Σ², as Markdown and a displayed formula."""
+    from IPython.display import Markdown, Math
+    text = (f"Against the printed Eq. (19): **{comparison.verdict}**"
+            + (f", printed $= {sp.latex(comparison.constant)}\\times$ derived" if comparison.constant not in (None, 1) else "")
+            + ". The cofactors of $\\Sigma^2$, $\\Sigma=\\rho_{1y}+\\rho_{2y}+\\rho_{3y}$, are")
+    rows = [rf"&\text{{of }} \rho_{{1x}}^{{{2 - n}}}: && {sp.latex(c)}" if n < 2 else rf"&\text{{constant}}: && {sp.latex(c)}"
+            for n, c in enumerate(cofactors)]
+    return Markdown(text), Math(r"\begin{aligned}" + r" \\ ".join(rows) + r"\end{aligned}")
+
+
+def equation(lhs: str, expr, K, rhs: str = "0"):
+    """``lhs = expr = rhs`` as a displayed formula, its terms broken over lines no wider than the text column."""
+    from IPython.display import Math
+    gens = sorted(sp.expand(expr).free_symbols - {K.generator}, key=str)
+    return Math(typeset.break_sum(f"{lhs} =" if lhs else "", expr, f"= {rhs}", gens=gens if not K.radicals else None))
+
+
+# ---------------------------------------------------------------------------
+# The page's checks: each function returns the messages of the checks that fail (empty when all hold)
+# ---------------------------------------------------------------------------
+def quartic_failures(P, roots: dict, n: int) -> list:
+    """The checks of the DKM polynomial (:func:`ppps.dkm.quartic_root_check`): degree four, every random pose
+    recovered, D zero at each pose's rho_1x, the four roots the four modes', a leading coefficient away from 0."""
+    return [m for ok, m in [
+        (P.degree() == 4, f"DKM polynomial of degree {P.degree()}, expected 4"),
+        (roots["recovered"] == n, f"the DKM recovered only {roots['recovered']}/{n} random poses"),
+        (roots["vanish"] < 1e-9, f"the DKM polynomial does not vanish at a pose's rho1x: {roots['vanish']:.3e}"),
+        (roots["matched"] == roots["four_mode_cases"],
+         f"four roots matched the four modes in {roots['matched']}/{roots['four_mode_cases']} cases"),
+        (roots["lc_min"] > 1e-8, f"leading coefficient nearly zero at a random pose: {roots['lc_min']:.3e}")] if not ok]
+
+
+def component_failures(checks: list, conditions) -> list:
+    """The checks of each self-motion component (:func:`ppps.selfmotion.check_component`)."""
+    out = []
+    for k, (ch, c) in enumerate(zip(checks, conditions), start=1):
+        if not ch["independent"]:
+            out.append(f"component {k}: generators not independent linear equations: {c.generators}")
+        if not ch["vanishes"]:
+            out.append(f"component {k}: the DKM polynomial does not vanish on it (size {ch['size']:.3e})")
+        if ch["real"] and ch["on"] != ch["n"]:
+            out.append(f"component {k}: only {ch['on']}/{ch['n']} points on it have an infinite fibre")
+        if ch["real"] and ch["off"] != ch["off_total"]:
+            out.append(f"component {k}: {ch['off_total'] - ch['off']} points off it still have an infinite fibre")
+        if ch["needed"] is not None and not all(ch["needed"]):
+            out.append(f"component {k}: a generator is not needed: {ch['needed']}")
+    return out
+
+
+def home_failures(home: dict) -> list:
+    """The exact and the numeric solution sets at the home values must agree (:func:`ppps.selfmotion.home_solution_set`)."""
+    sol, fams, iso = home["numeric"], home["families"], home["isolated"]
+    return [m for ok, m in [
+        (sol.positive_dimensional == bool(fams),
+         f"numeric solver positive-dimensional {sol.positive_dimensional}, exact families {len(fams)}"),
+        (len(iso) == len(sol.poses), f"exact isolated modes {len(iso)}, numeric {len(sol.poses)}"),
+        (len(sol.families) == len(fams), f"numeric families {len(sol.families)}, exact {len(fams)}")] if not ok]
+
+
+def perturbation_failures(studies: dict, finite_counts, at_zero: dict) -> list:
+    """The perturbation study's checks: the self-motion found at its base point, at most four isolated modes,
+    no self-motion reported at the largest ε."""
+    out = [] if at_zero["positive_dimensional"] else ["the solver misses the self-motion at its own base point"]
+    if not all(c <= 4 for c in finite_counts):
+        out.append(f"more than four isolated modes: {finite_counts}")
+    out += [f"{label}: a self-motion reported at eps = {recs[0]['eps']}" for label, recs in studies.items()
+            if recs[0]["positive_dimensional"]]
+    return out
+
+
+def map_failures(slices: list, n: int, agree: int, n_agree: int, on_self_motion: bool, base_count: int) -> list:
+    """The maps' checks: grid shape, vectorised against scalar solver, the base point a self-motion when it
+    should be, counts within -1..4."""
+    values = set(np.unique(slices[0]["counts"])) | set(np.unique(slices[1]["counts"]))
+    return [m for ok, m in [
+        (slices[0]["counts"].shape == (n, n) and n >= 20, f"grid shape {slices[0]['counts'].shape}"),
+        (agree == n_agree, f"vectorised and scalar solvers disagree at {n_agree - agree} of {n_agree} grid points"),
+        (not on_self_motion or base_count == -1, f"the base point of the slices is not a self-motion: {base_count}"),
+        (values <= {-1, 0, 1, 2, 3, 4}, f"a count outside -1..4: {sorted(values)}")] if not ok]
+
+
+def distance_failures(check: dict) -> list:
+    """The checks of Eq. (18) (:func:`ppps.dkm.distance_equation_check`)."""
+    return [m for ok, m in [
+        (all(r == 0 for r in check["remainders"]), f"distance equations not identities modulo |q| = 1: {check['remainders']}"),
+        (check["residual"] < 1e-12, f"distance residual after inverse kinematics {check['residual']:.3e}"),
+        (check["monic"], "a distance equation is not monic in a passive joint")] if not ok]
+
+
+def height_failures(quad: dict, branches: dict, horizontal) -> list:
+    """Equal heights: D free of the common height, zero on concurrency exactly when a horizontal component
+    exists, a degenerate branch exactly then, and the leading coefficient zero exactly then."""
+    return [m for ok, m in [
+        (quad["height_free"], "the DKM polynomial depends on a common height"),
+        (quad["vanishes_on_concurrency"] == (horizontal is not None),
+         f"polynomial at equal heights and d = 0 vanishes: {quad['vanishes_on_concurrency']}, horizontal component: {horizontal}"),
+        (len(branches["degenerate"]) == (horizontal is not None),
+         f"degenerate horizontal branches {branches}, horizontal component {horizontal}"),
+        ((quad["leading_at_common_height"] == 0) == bool(branches["degenerate"]),
+         f"leading coefficient of D at equal heights {quad['leading_at_common_height']}, degenerate branches {branches}")]
+        if not ok]
+
+
+def motion_failures(motions: list, exact, horizontal) -> list:
+    """The motions' checks: the sampled modes reproduce the actuated values and keep their vertices on the axes;
+    a horizontal component's family is exactly Cardanic, with the measured radius."""
+    out = [f"component {m['k']}: family poses miss the actuated values by {m['ik']:.3e}" for m in motions if m["ik"] >= 1e-9]
+    out += [f"component {m['k']}: vertices leave their axes by {m['dev']['n_i.(C_i - O)']:.3e}"
+            for m in motions if m["dev"]["n_i.(C_i - O)"] >= 1e-9]
+    if exact is not None:
+        rc2 = float(exact["geometry"]["circumradius2"])
+        if not exact["holds"]:
+            out.append(f"exact Cardanic geometry fails: residuals {exact['residuals']}, {exact['geometry']}")
+        out += [f"numeric rolling radius {m['r']} vs exact {rc2}" for m in motions
+                if m["component"] == horizontal and abs(m["r"] ** 2 - rc2) >= 1e-8]
+    return out
+
+
+def components_markdown(conditions, K, union, actuated) -> str:
+    """Every self-motion component with its generators, the named square roots, and the count in words."""
+    from ppps.selfmotion import _substitute
+    def r33(c):
+        t = c.tilt[2]
+        return float(K.numeric(_substitute(t, dict(c.constants)))) if c.real and t is not None else None
+    constants = {name: value for c in conditions for name, value in c.constants}
+    parts = [component_heading(k, c, r33(c)) for k, c in enumerate(conditions, start=1)]
+    if constants:
+        parts += ["with the named square roots (outside the design's field; the components come in conjugate pairs):"]
+        parts += [math_block(sp.latex(n) + " = " + sp.latex(v)) for n, v in constants.items()]
+    return "\n\n".join(parts + [components_text(conditions, union, actuated)])
+
+
+def fig2_text(component, at_home: bool, actuated: dict, home_drawn: bool) -> str:
+    """Where the postures of Figure 2 come from."""
+    if component is None:
+        return "The design has no real self-motion; the figure shows the home pose only."
+    values = r",\ ".join(f"\\rho_{{{a[3:]}}}={v:.3f}" for a, v in actuated.items())
+    return (f"The postures are those of component 1 ({BRANCH.get(component.branch, component.branch)}) at "
+            + ("the home actuated values" if at_home else f"the actuated values ${values}$")
+            + ("; the dashed black triangle is the home pose of Figure 1, an isolated assembly mode at the same actuated "
+               "values." if home_drawn else "."))
+
+
+def map_panels(slices: list) -> list:
+    """The panels of the solution map figure (:func:`ppps.figures.solution_map_figure`) from the slices."""
+    return [dict(u=s["u"], v=s["v"], counts=s["counts"], locus=s["locus"], title="others fixed",
+                 xlabel=rf"$\rho_{{{s['names'][0][3:]}}}$", ylabel=rf"$\rho_{{{s['names'][1][3:]}}}$") for s in slices]
+
+
+def page_checks(dist_check, P, roots, quad, component_checks, home, in_every, motions, agree, n_agree) -> dict:
+    """The summary of the page's checks, each a sentence and whether it holds."""
+    sol, fams = home["numeric"], home["families"]
+    return {
+        "distance equations hold modulo $|q|^2 = 1$ (Eq. (18))": all(r == 0 for r in dist_check["remainders"]),
+        "DKM polynomial of degree 4, recovers random poses, no extraneous factor":
+            P.degree() == 4 and roots["recovered"] == roots["n"] and roots["matched"] == roots["four_mode_cases"],
+        "equal heights: polynomial independent of the common height": quad["height_free"],
+        "each real self-motion component: infinite fibre on it, finite just off it":
+            all(ch["on"] == ch["n"] and ch["off"] == ch["off_total"] for ch in component_checks if ch["real"]),
+        "the DKM polynomial vanishes on every component": all(ch["vanishes"] for ch in component_checks),
+        "home values: exact and numeric solution sets agree":
+            len(home["isolated"]) == len(sol.poses) and sol.positive_dimensional == bool(fams),
+        "concurrency is a condition of every component": in_every,
+        "family poses reproduce the actuated values; vertices stay on the axes":
+            all(m["ik"] < 1e-9 and m["dev"]["n_i.(C_i - O)"] < 1e-9 for m in motions),
+        "vectorised map agrees with the scalar solver": agree == n_agree,
+    }
+
+
+def exact_family_text(exact, horizontal, c_t, s_t) -> str:
+    """The exact family of the horizontal component (:func:`ppps.selfmotion.exact_cardanic_motion`), or why
+    there is none."""
+    if exact is None:
+        return ("No real component of this design consists of horizontal platforms, so the families are only "
+                "known numerically (above).")
+    return "\n\n".join([exact_family_intro(horizontal.branch), cardanic_text(exact, c_t, s_t), cardanic_read_off(exact)])
+
+
+def perturbation_directions(j: int) -> dict:
+    """The three directions of the perturbation study, by their labels: the heights (rho_1z), the concurrency
+    (rho_jy, j a leg whose lambda_j is not zero) and a mix of both."""
+    return {r"heights: $\rho_{1z}=\varepsilon$": {"rho1z": 1.0},
+            rf"concurrency: $\rho_{{{j}y}}=\varepsilon$": {f"rho{j}y": 1.0},
+            rf"mixed: $\rho_{{1z}}=\varepsilon,\ \rho_{{2z}}=-\varepsilon/2,\ \rho_{{{j}y}}=0.3\varepsilon$":
+                {"rho1z": 1.0, "rho2z": -0.5, f"rho{j}y": 0.3}}
