@@ -764,12 +764,12 @@ def equal_height_branches(design: Design, height: float = 0.37, tol: float = SEL
     """Why equal heights degenerate (§2.2, after Eq. (19)): the size of (a, b) on each horizontal branch.
 
     At equal heights both tilt branches are horizontal and a, b are constants of the layout; a branch
-    with a = b = 0 (below ``tol`` times the edge) gives no mode when d != 0 and a self-motion when d = 0.
+    with a = b = 0 (below ``tol`` times the edge) gives no mode when d ≠ 0 and a self-motion when d = 0.
 
     Returns
     -------
     dict
-        ``r`` (sqrt(a^2 + b^2) on the upright and flipped branches) and ``degenerate`` (the names of the
+        ``r`` (√(a² + b²) on the upright and flipped branches) and ``degenerate`` (the names of the
         branches where it vanishes).
 
     Examples

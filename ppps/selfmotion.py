@@ -261,10 +261,10 @@ def _shape_solution(kept, X, Y, K):
         a_over_y = sp.expand(sp.Poly(a_over_y, W).as_expr().subs(W, w))
         a_over_y = _reduce_delta(a_over_y, delta, Delta, K)
         w = _reduce_delta(w, delta, Delta, K)
-        tau = sp.Symbol("xi_+" if sd == 1 else "xi_-")   # the book's ξ₊, ξ₋
-        definitions = {delta: sp.sqrt(K.from_generator(Delta)), tau: sp.sqrt(K.from_generator(w))}
+        xi = sp.Symbol("xi_+" if sd == 1 else "xi_-")   # the book's ξ₊, ξ₋
+        definitions = {delta: sp.sqrt(K.from_generator(Delta)), xi: sp.sqrt(K.from_generator(w))}
         for sy in (1, -1):
-            Y0 = sy * tau
+            Y0 = sy * xi
             X0 = sp.expand(Y0 * a_over_y)
             points.append((X0, Y0, definitions))
     return points
@@ -279,7 +279,7 @@ def _substitute(expr, definitions):
 
 
 def _reduce_named(expr, definitions, K):
-    """Reduce a polynomial in named square roots (tau^2 = w(delta), delta^2 = Delta) and gamma_N."""
+    """Reduce a polynomial in named square roots (xi^2 = w(delta), delta^2 = Delta) and gamma_N."""
     expr = sp.expand(expr)
     names = list(definitions)
     squares = {n: sp.expand(definitions[n] ** 2) for n in names}
@@ -1116,7 +1116,7 @@ def home_solution_set(design: Design) -> dict:
     dict
         ``pieces`` (:func:`solution_components` at the home values, in order), ``isolated`` (one dict
         per real isolated mode: ``exact``, ``float``, ``r33``, ``is_home`` (it is the pose of Figure 1),
-        in the order of the pieces), ``families`` (the pieces of dimension >= 1), ``home_pose``
+        in the order of the pieces), ``families`` (the pieces of dimension ≥ 1), ``home_pose``
         (Figure 1's pose, floats), ``home_is_solution`` (that pose has these actuated values),
         ``home_isolated`` (it is one of the isolated modes), ``numeric`` (:func:`ppps.direct_kinematics`
         at the home values).
