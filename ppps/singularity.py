@@ -557,8 +557,8 @@ def _quadric_parts(surface):
         raise ValueError(f"not a quadric (degree {p.total_degree()}): {f}")
     M = sp.Matrix(3, 3, lambda i, j: sp.diff(f, _ORIENTATION[i], _ORIENTATION[j]) / 2)
     b = sp.Matrix([sp.diff(f, s).subs({v: 0 for v in _ORIENTATION}) for s in _ORIENTATION])
-    H = f.subs({v: 0 for v in _ORIENTATION})
-    return M, b, H
+    Gamma = f.subs({v: 0 for v in _ORIENTATION})
+    return M, b, Gamma
 
 
 _SURFACE_NAMES = {1: "plane", 3: "cubic surface", 4: "quartic surface"}
@@ -584,9 +584,9 @@ def classify_quadric(surface) -> dict:
     """Type and dimensions of a singularity surface f(q2, q3, q4) = 0 (a quadric centred at the origin, or not).
 
     Used to decide whether the surfaces of Eq. (22) are the cylinder and the
-    ellipsoid the paper names.  A quadric is written u^T M u + H = 0; with no
-    linear term, the eigenvalues of M (scaled by -H) fix the type and the
-    semi-axes 1/sqrt(lambda_i / -H), the eigenvectors the axes.  A surface of
+    ellipsoid the paper names.  A quadric is written u^T M u + Gamma = 0; with no
+    linear term, the eigenvalues of M (scaled by -Gamma) fix the type and the
+    semi-axes 1/sqrt(lambda_i / -Gamma), the eigenvectors the axes.  A surface of
     another degree is not classified further: its type names the degree
     (``"quartic surface"``), with no semi-axes.
 
@@ -613,13 +613,13 @@ def classify_quadric(surface) -> dict:
     if degree != 2:
         kind = _SURFACE_NAMES.get(degree, f"surface of degree {degree}")
         return {"type": kind, "degree": degree, "quadric": False, "semi_axes": [], "axis": None, "exact": True}
-    M, b, H = _quadric_parts(surface)
+    M, b, Gamma = _quadric_parts(surface)
     if any(v != 0 for v in b):
         raise ValueError(f"only quadrics centred at the origin (no linear terms) are classified: {surface}")
     base = {"degree": 2, "quadric": True}
-    if H == 0:
+    if Gamma == 0:
         return {**base, "type": "cone or degenerate quadric", "semi_axes": [], "axis": None, "exact": True}
-    pairs, exact = _eigen_pairs(M / -H)
+    pairs, exact = _eigen_pairs(M / -Gamma)
     pairs.sort(key=lambda p: -_as_float(p[0]))
     tol = 1e-12
 

@@ -22,12 +22,14 @@ RETIRED = {
     r"\beta_i": r"b_i = n_i \cdot Jw_i (\beta is the tilt)",
     r"\tau e": r"\mathrm{tol}\cdot e (\tau is the torsion)",
     r"\mathbf d": r"\boldsymbol\ell, the displacement of the twist's reference point",
-    r"u^T M u + c": r"u^T M u + H",
+    r"u^T M u + c": r"u^T M u + \Gamma",
+    r"u^T M u + H": r"u^T M u + \Gamma (H is the vertical actuators' block of A)",
     r"c_{ij}": r"\Omega_{ij}",
     r"\tau_{plus}": r"\xi_+",
     r"\beta e^{-i\varphi}": r"\Xi e^{-i\varphi} (the Cardanic derivation)",
     r"\delta_{jk}": r"\Delta_{jk}",
     r"\varepsilon z_2": r"\zeta_3 z_2",
+    r"\delta_1": r"\arg\kappa_1 (\delta names a component's square root)",
 }
 
 
@@ -50,7 +52,7 @@ def test_each_symbol_is_listed_once():
 
 def test_the_symbols_of_chapter_3_and_the_atlas_are_listed():
     text = (BOOK / "notation.md").read_text(encoding="utf-8")
-    for symbol in (r"\beta", r"\tau", r"\psi", r"\kappa_1", r"\delta_1", r"\mathbf E(q)", r"\chi", r"\zeta_3", r"\Xi",
+    for symbol in (r"\beta", r"\tau", r"\psi", r"\kappa_1", r"\xi_+", r"\mathbf E(q)", r"\chi", r"\zeta_3", r"\Xi",
                    r"\mathrm{tol}", r"\vartheta", r"\boldsymbol\ell", r"\Omega_{ij}", r"\gamma_N"):
         assert symbol in text, f"the notation page does not list {symbol}"
 

@@ -94,7 +94,7 @@ def twist_words(g: dict) -> str:
 
 def _torsion_zeros(kappa) -> str:
     return (r"$\tau = \pm 90^\circ$" if kappa["Y_1"] == 0 else
-            r"$\tau = \delta_1 \pm 90^\circ$ ($\delta_1 = \arg\kappa_1$, the angle of the complex coefficient "
+            r"$\tau = \arg\kappa_1 \pm 90^\circ$ (the angle of the complex coefficient "
             r"$\kappa_1 = X_1 + iY_1$ of the layout factor's upright block, defined below)")
 
 
@@ -285,7 +285,7 @@ def _semi_axes_cell(info) -> str:
     longest = max(l for l, _ in info["semi_axes"])
     reach = sp.sqrt(1 - longest**2) if info["exact"] else sp.Float(np.sqrt(1 - float(longest)**2), 4)
     return (axes + f"; axis $({', '.join(_num_tex(c) for c in info['axis'])})$, inside the unit ball for "
-            f"$\\lvert\\lambda\\rvert \\le {_num_tex(reach)}$ along it (point $\\lambda$ times the unit axis)")
+            f"the points of the axis at most ${_num_tex(reach)}$ from the centre")
 
 
 def classification_table(names, classes) -> str:
@@ -372,8 +372,8 @@ def tilt_torsion_sentence(kappa, error: float, n: int, print_applies: bool) -> s
         return text + ("Here $\\kappa_2 \\ne 0$, so at the half-turns ($\\beta = 180^\\circ$) $L = \\sqrt3\\,"
                        "\\operatorname{Re}(\\bar\\kappa_2 e^{i(2\\psi-\\tau)})$ vanishes only for two values of "
                        "$2\\psi - \\tau$, and not to second order.")
-    upright = r"\cos\tau" if kappa["Y_1"] == 0 else r"\cos(\tau-\delta_1)"
-    torsion = "$\\pm 90^\\circ$" if kappa["Y_1"] == 0 else "$\\delta_1 \\pm 90^\\circ$ ($\\delta_1 = \\arg\\kappa_1$)"
+    upright = r"\cos\tau" if kappa["Y_1"] == 0 else r"\cos(\tau-\arg\kappa_1)"
+    torsion = "$\\pm 90^\\circ$" if kappa["Y_1"] == 0 else "$\\arg\\kappa_1 \\pm 90^\\circ$"
     return (text + f"Here $\\kappa_2 = 0$: the flipped block vanishes and $\\det\\mathbf A \\propto \\cos\\beta\\,"
             f"(1+\\cos\\beta){upright}$. It vanishes when the platform is vertical ($\\beta = 90^\\circ$), when the "
             f"torsion is {torsion}, and at $\\beta = 180^\\circ$, the half-turns about horizontal axes, where "
