@@ -1284,8 +1284,9 @@ def cardanic_proof() -> Derivation:
         r"Write the plan views of $C_j, C_k$ as $A = O + \sigma_j u_j$ and $B = O + \sigma_k u_k$. Since "
         r"$A - B = \mathrm{Rot}(\varphi)\,\Delta$ with $\Delta$ the (constant) plan view of $C_j - C_k$ in the "
         r"moving plane, $\sigma_j$ and $\sigma_k$ are fixed by $\varphi$:",
-        r"\sigma_j = \frac{(\mathrm{Rot}(\varphi)\Delta) \times u_k}{S_{jk}}, \quad \sigma_k = \frac{(\mathrm{Rot}(\varphi)\Delta) "
-        r"\times u_j}{S_{jk}}, \quad \sigma_j u_j - \sigma_k u_k = \mathrm{Rot}(\varphi)\,\Delta", ok, "expansion"))
+        r"\begin{gathered}\sigma_j = \frac{(\mathrm{Rot}(\varphi)\Delta) \times u_k}{S_{jk}}, \quad \sigma_k = "
+        r"\frac{(\mathrm{Rot}(\varphi)\Delta) \times u_j}{S_{jk}},\\ \sigma_j u_j - \sigma_k u_k = "
+        r"\mathrm{Rot}(\varphi)\,\Delta\end{gathered}", ok, "expansion"))
     # closed form: X = O + a u_j + Rot (X' - A')
     XD = D * O + aD * uj + D * (Rot * (Xp - Ap))
     MD = D * (Ap - delta / 2) - cosD / 2 * (J * delta)            # D M'

@@ -76,7 +76,9 @@ def test_every_chapter_has_a_rerun_box(chapters):
         text = re.sub(r"<[^>]+>", "", box.group(1))
         expected = f"--only {run.output}" if not run.variant else f"--variant {run.variant}"
         assert expected in text, f"{name}: rerun command missing ({expected})"
-        assert "pip install" in text and "development home" in text and f'href="{repository_url()}"' in box.group(1)
+        assert "development home" in text and f'href="{repository_url()}"' in box.group(1)
+        # the setup commands stand once, in the reproducibility appendix, which the box links
+        assert "pip install" not in text and "reproducibility.html#rerunning" in box.group(1), name
         links = re.findall(r'href="(_downloads/[^"]+\.ipynb)"', box.group(1))
         assert len(links) == 2 and all((HTML / link).exists() for link in links), f"{name}: downloads {links}"
 

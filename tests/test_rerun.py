@@ -70,7 +70,8 @@ def blocks(box) -> dict[str, str]:
 def downloads_of_the_site_route(box) -> list[str]:
     """The links of the paragraph that lists what to download from the site."""
     para = next(p for p in box.find_all("p") if p.get_text().startswith("From this site"))
-    return [a["href"] for a in para.find_all("a", href=True)]
+    # the paragraph also links the appendix's setup commands (a page of the book, not a download)
+    return [a["href"] for a in para.find_all("a", href=True) if ".html" not in a["href"]]
 
 
 def run_shell(script: str, cwd: Path, tools, timeout: float = 900) -> subprocess.CompletedProcess:
