@@ -2,6 +2,7 @@
 import json
 from pathlib import Path
 
+import nbformat
 import papermill
 import pytest
 import yaml
@@ -77,3 +78,17 @@ def test_every_run_is_in_the_table_of_contents():
     atlas = [s["file"] for c in parts["The study"]["chapters"] for s in c.get("sections", [])]
     for r in load_plan():
         assert r.output in (study if r.paper or r.atlas == "summary" else atlas if r.atlas else variants), r.output
+
+
+#: A template reads like its page: short code cells, little code in all (the prose is in markdown cells).
+MAX_CELL_LINES, MAX_TEMPLATE_LINES = 25, 250
+
+
+@pytest.mark.parametrize("path", TEMPLATES, ids=lambda p: p.stem)
+def test_template_code_is_short(path):
+    nb = nbformat.read(path, as_version=4)
+    sizes = [(i, len(c.source.splitlines())) for i, c in enumerate(nb.cells) if c.cell_type == "code"]
+    long_cells = [(i, n) for i, n in sizes if n > MAX_CELL_LINES]
+    total = sum(n for _, n in sizes)
+    assert long_cells == [], f"{path.name}: code cells over {MAX_CELL_LINES} lines (cell, lines): {long_cells}"
+    assert total <= MAX_TEMPLATE_LINES, f"{path.name}: {total} lines of code, over {MAX_TEMPLATE_LINES}"
