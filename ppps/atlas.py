@@ -37,7 +37,8 @@ __all__ = ["LayoutProfile", "ComponentProfile", "SurfaceProfile", "layout_profil
            "base_rotation_equivalence", "rotated_design", "general_rotation_invariance",
            "CARDANIC_TOLERANCE", "EQUIVALENCE_ITEMS", "layout_coordinates", "LayoutMechanism", "layout_mechanism",
            "mechanism_id", "symmetry_findings", "is_universal_half_turn", "domain_classes",
-           "dkm_structure_record", "aspects_record", "tilt_words"]
+           "dkm_structure_record", "aspects_record", "tilt_words", "factored_determinant_function",
+           "general_determinant_difference", "component_family_checks"]
 
 #: largest relative misfit of the centrode circles for a sampled motion to count as Cardanic
 CARDANIC_TOLERANCE = 1e-6
@@ -873,8 +874,8 @@ def base_rotation_equivalence(design: Design, rotated: Design, seed: int = 0, po
     qs = rng.normal(size=(points, 4))
     qs /= np.linalg.norm(qs, axis=1, keepdims=True)
     half = math.radians(float(alpha)) / 2
-    f_p = sp.lambdify(S.quaternion, design.field.numeric(p.det_constant * sp.Mul(*(f**m for f, m in p.factors))))
-    f_r = sp.lambdify(S.quaternion, rotated.field.numeric(r.det_constant * sp.Mul(*(f**m for f, m in r.factors))))
+    f_p = factored_determinant_function(design, p.det_constant, p.factors)
+    f_r = factored_determinant_function(rotated, r.det_constant, r.factors)
     largest = 0.0
     for q in qs:
         turned = _turned(q, math.cos(half), math.sin(half))
@@ -894,3 +895,71 @@ def base_rotation_equivalence(design: Design, rotated: Design, seed: int = 0, po
     }
     out["all"] = all(out[k] for k in EQUIVALENCE_ITEMS)
     return out
+
+
+def factored_determinant_function(design: Design, constant, factors):
+    """det A = constant * prod(f**m) of a design as a numeric function of (q1, q2, q3, q4).
+
+    ``factors`` are (factor, multiplicity) pairs in the design's field (as :attr:`LayoutProfile.factors`).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> p = layout_profile(paper_design())
+    >>> f = factored_determinant_function(paper_design(), p.det_constant, p.factors)
+    >>> round(float(f(1.0, 0.0, 0.0, 0.0)), 6)   # 3 sqrt(3)/4 at the home pose
+    1.299038
+    """
+    K = require_design(design).field
+    return sp.lambdify(S.quaternion, K.numeric(constant * sp.Mul(*(f**m for f, m in factors))))
+
+
+@functools.lru_cache(maxsize=1)
+def _general_determinant_function():
+    from .singularity import EDGE, LAYOUT_COS, LAYOUT_SIN, general_parallel_singularity
+    return sp.lambdify([*LAYOUT_COS, *LAYOUT_SIN, EDGE, *S.quaternion], general_parallel_singularity().determinant)
+
+
+def general_determinant_difference(design: Design, constant, factors, quaternions) -> float:
+    """Largest difference between the general det A (paper, Eq. (21) for a symbolic layout) at this
+    design's leg angles and edge and the design's own factorization, over the given quaternions.
+
+    The general determinant is :func:`ppps.singularity.general_parallel_singularity` with the leg
+    cosines, sines and edge put in as floats; the design's is :func:`factored_determinant_function`.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> from ppps.singularity import random_unit_quaternions
+    >>> p = layout_profile(paper_design())
+    >>> general_determinant_difference(paper_design(), p.det_constant, p.factors, random_unit_quaternions(5, 0)) < 1e-12
+    True
+    """
+    require_design(design)
+    theta = np.radians(np.array([float(a) for a in design.leg_angles_deg]))
+    general, mine = _general_determinant_function(), factored_determinant_function(design, constant, factors)
+    layout = (*np.cos(theta), *np.sin(theta), float(design.edge))
+    return max(abs(float(general(*layout, *q)) - float(mine(*q))) for q in quaternions)
+
+
+def component_family_checks(design: Design, components, rng, shift: float = 0.05) -> tuple:
+    """(on, off): for each real self-motion component, whether a random point of it carries a
+    one-parameter family of assembly modes (``on``), and whether the point with rho_1z moved by
+    ``shift`` carries none (``off``); both by :func:`ppps.dkm.direct_kinematics`.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> from ppps.selfmotion import self_motion_conditions
+    >>> component_family_checks(paper_design(), self_motion_conditions(paper_design()), np.random.default_rng(0))
+    ([True], [True])
+    """
+    from .dkm import direct_kinematics
+    on, off = [], []
+    for comp in components:
+        if not comp.real:
+            continue
+        point = component_sample(design, comp, rng)
+        on.append(direct_kinematics(design, point).positive_dimensional)
+        off.append(not direct_kinematics(design, dict(point, rho1z=point["rho1z"] + shift)).positive_dimensional)
+    return on, off
