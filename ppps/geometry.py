@@ -21,6 +21,7 @@ ROTATION_TOLERANCE = 1e-6
 __all__ = [
     "rotation_matrix", "leg_frame", "base_points", "platform_points",
     "vertices", "vertices_in_leg_frames", "quaternion_from_matrix", "leg_direction", "numeric_value",
+    "platform_edge_lengths", "placement_defects", "double_cover",
 ]
 
 
@@ -283,3 +284,64 @@ def quaternion_from_matrix(R) -> np.ndarray:
     if q[0] < 0 or (q[0] == 0 and q[np.nonzero(q)[0][0]] < 0):
         q = -q
     return q + 0.0
+
+
+_PAIRS = ((0, 1), (0, 2), (1, 2))
+
+
+def platform_edge_lengths(design: Design) -> list:
+    """The exact lengths |V1V2|, |V1V3|, |V2V3| of the platform triangle (paper, Eqs. (7)-(9)).
+
+    Examples
+    --------
+    >>> from ppps import Design
+    >>> platform_edge_lengths(Design(leg_angles_deg=(0, 100, -130), edge=sp.Rational(3, 2)))
+    [3/2, 3/2, 3/2]
+    """
+    K = require_design(design).field
+    V = platform_points(design)
+    return [sp.sqrt(K.from_generator(K.to_generator(((V[i] - V[j]).T * (V[i] - V[j]))[0]))) for i, j in _PAIRS]
+
+
+def placement_defects(design: Design) -> tuple:
+    """What keeps the placement C_i = R V_i + P (paper, Eq. (11)) from being rigid, exactly.
+
+    Returns ``(edges, round_trip)``: the three squared edges |C_i - C_j|^2 minus e^2 reduced modulo
+    the unit norm and the design's field, and for each leg the column
+    leg_frame_i [coordinates of C_i in leg frame i] - C_i reduced in the field.  All zero for every
+    design: the placed triangle keeps its edges and its vertices round-trip through the leg frames.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> edges, round_trip = placement_defects(paper_design())
+    >>> edges, [list(m) for m in round_trip]
+    ([0, 0, 0], [[0, 0, 0], [0, 0, 0], [0, 0, 0]])
+    """
+    from .algebra import reduce_unit_norm
+    K = require_design(design).field
+    C = vertices(design)
+    edges = [K.reduce(K.to_generator(reduce_unit_norm(((C[i] - C[j]).T * (C[i] - C[j]))[0] - design.edge**2)))
+             for i, j in _PAIRS]
+    legs = vertices_in_leg_frames(design)
+    round_trip = [(leg_frame(design, i) * legs[i - 1] - C[i - 1]).applyfunc(lambda v: K.reduce(K.to_generator(v)))
+                  for i in (1, 2, 3)]
+    return edges, round_trip
+
+
+def double_cover(half_turn=(0.0, 0.6, 0.8, 0.0)) -> tuple:
+    """(R(q) - R(-q) expands to zero, R(q) = R(-q) numerically at the half-turn ``half_turn``).
+
+    The quaternions q and -q give one rotation: the sign rule q1 >= 0 of the paper picks one of
+    them wherever q1 > 0, but not on q1 = 0 (the half-turns), where both satisfy it.
+
+    Examples
+    --------
+    >>> double_cover()
+    (True, True)
+    """
+    R = rotation_matrix(S.quaternion)
+    R_minus = rotation_matrix(tuple(-s for s in S.quaternion))
+    symbolic = all(sp.expand(e) == 0 for e in R - R_minus)
+    numeric = bool(np.allclose(rotation_matrix(half_turn), rotation_matrix(tuple(-v for v in half_turn))))
+    return symbolic, numeric

@@ -16,11 +16,12 @@ import sympy as sp
 
 from . import symbols as S
 from .design import Design, require_design
-from .geometry import vertices_in_leg_frames
+from .geometry import leg_frame, platform_points, rotation_matrix, vertices_in_leg_frames
 
 __all__ = [
     "UNIT_TOLERANCE", "constraint_equations", "constraint_equations_from", "passive_joint_expressions",
     "inverse_kinematics", "home_pose", "validate_pose", "validate_real_mapping", "random_poses", "constraint_residuals",
+    "base_radius_independent", "home_joints", "inverse_kinematics_errors",
 ]
 
 #: Largest accepted deviation ``| |q|^2 - 1 |`` for a numeric pose.
@@ -242,3 +243,76 @@ def constraint_residuals(design: Design, pose, joints) -> np.ndarray:
     j = validate_real_mapping(joints, [str(s) for s in S.joints], "joints", "joints")
     f = _residual_function(design)
     return np.array(f(*(p[k] for k in _POSE_KEYS), *(j[str(s)] for s in S.joints)), dtype=float)
+
+
+def base_radius_independent(design: Design, other_radius) -> bool:
+    """Whether the constraint equations (12)-(17), the passive-joint expressions and the distance
+    equations are the same, term by term, for the design with its base radius replaced by ``other_radius``.
+
+    The leg origins A_i (paper, Eqs. (1)-(3)) sit at the base radius; the passive joint rho_ix is
+    measured from the base centre, so the answer is ``True`` for every design.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> base_radius_independent(paper_design(), 4)
+    True
+    """
+    import dataclasses
+
+    from .dkm import distance_equations
+    moved = dataclasses.replace(require_design(design), base_radius=other_radius)
+    same = lambda a, b: all(sp.expand(u - v) == 0 for u, v in zip(a, b))  # noqa: E731
+    passive, passive_moved = passive_joint_expressions(design), passive_joint_expressions(moved)
+    return (same(constraint_equations(design), constraint_equations(moved))
+            and same([passive[k] for k in passive], [passive_moved[k] for k in passive])
+            and same(distance_equations(design), distance_equations(moved)))
+
+
+def home_joints(design: Design) -> dict:
+    """The nine joint values at the home pose (:func:`home_pose`, the caption of the paper's Figure 1), exact.
+
+    Keys ``"rho1x"`` ... ``"rho3z"``; values simplified radicals, or reduced polynomials in the design's
+    generator gamma_N when its field has no radical form.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> j = home_joints(paper_design())
+    >>> j["rho1x"], [j[k] for k in ("rho1y", "rho1z", "rho2y", "rho3z")]
+    (sqrt(3)/3, [0, 0, 0, 0])
+    """
+    K = require_design(design).field
+    subs = {S.by_name(k): v for k, v in home_pose(design).items()}
+    values = [e.subs(subs) for leg in vertices_in_leg_frames(design) for e in leg]
+    return {str(k): sp.nsimplify(sp.simplify(v)) if K.radicals else K.reduce(K.to_generator(v))
+            for k, v in zip(S.joints, values)}
+
+
+def inverse_kinematics_errors(design: Design, poses) -> tuple:
+    """(residuals, placement_errors) of :func:`inverse_kinematics` at numeric poses.
+
+    ``residuals[k]`` is the largest |constraint equation| (Eqs. (12)-(17)) at pose k and its joints;
+    ``placement_errors`` the largest difference, per pose and leg, between the point built from the
+    joints through the leg frame and R V_i + P (Eq. (11)).
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> res, err = inverse_kinematics_errors(paper_design(), random_poses(np.random.default_rng(0), 3))
+    >>> len(res), len(err), max(res + err) < 1e-12
+    (3, 9, True)
+    """
+    K = require_design(design).field
+    frames = [np.array(leg_frame(design, i).applyfunc(K.numeric).evalf(), dtype=float) for i in (1, 2, 3)]
+    points = [np.array(v.applyfunc(K.numeric).evalf(), dtype=float).ravel() for v in platform_points(design)]
+    residuals, placement_errors = [], []
+    for pose in poses:
+        joints = inverse_kinematics(design, pose)
+        residuals.append(float(np.abs(constraint_residuals(design, pose, joints)).max()))
+        R = rotation_matrix([pose[k] for k in ("q1", "q2", "q3", "q4")])
+        P = np.array([pose["x"], pose["y"], pose["z"]])
+        for i in range(3):
+            from_joints = frames[i] @ np.array([joints[f"rho{i + 1}{a}"] for a in "xyz"])
+            placement_errors.append(float(np.abs(from_joints - (R @ points[i] + P)).max()))
+    return residuals, placement_errors
