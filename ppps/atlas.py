@@ -38,7 +38,7 @@ __all__ = ["LayoutProfile", "ComponentProfile", "SurfaceProfile", "layout_profil
            "CARDANIC_TOLERANCE", "EQUIVALENCE_ITEMS", "layout_coordinates", "LayoutMechanism", "layout_mechanism",
            "mechanism_id", "symmetry_findings", "is_universal_half_turn", "domain_classes",
            "dkm_structure_record", "aspects_record", "tilt_words", "factored_determinant_function",
-           "general_determinant_difference", "component_family_checks"]
+           "general_determinant_difference", "component_family_checks", "general_factorization_form"]
 
 #: largest relative misfit of the centrode circles for a sampled motion to count as Cardanic
 CARDANIC_TOLERANCE = 1e-6
@@ -963,3 +963,30 @@ def component_family_checks(design: Design, components, rng, shift: float = 0.05
         on.append(direct_kinematics(design, point).positive_dimensional)
         off.append(not direct_kinematics(design, dict(point, rho1z=point["rho1z"] + shift)).positive_dimensional)
     return on, off
+
+
+def general_factorization_form(G=None) -> tuple:
+    """(form, product): whether the general det A (:func:`ppps.singularity.general_parallel_singularity`)
+    is exactly of the form the atlas states, each by expansion.
+
+    ``form``: the layout factor equals sqrt(3) (X1 (q1² - q4²) + 2 Y1 q1 q4 - X2 (q2² - q3²) - 2 Y2 q2 q3)
+    with X1, Y1, X2, Y2 read off its coefficients of q1², q1 q4, q2², q2 q3 (so no other monomial occurs);
+    ``product``: det A = constant (q1² + q2² + q3² + q4²) (common factors) (layout factor).
+
+    Examples
+    --------
+    >>> general_factorization_form()
+    (True, True)
+    """
+    from .singularity import general_parallel_singularity
+    G = G or general_parallel_singularity()
+    q1, q2, q3, q4 = S.quaternion
+    X1, Y1, X2, Y2 = sp.symbols("X1 Y1 X2 Y2")
+    shape = sp.sqrt(3) * (X1 * (q1**2 - q4**2) + 2 * Y1 * q1 * q4 - X2 * (q2**2 - q3**2) - 2 * Y2 * q2 * q3)
+    P = sp.Poly(G.layout_factor, *S.quaternion)
+    read = {X1: P.coeff_monomial(q1**2) / sp.sqrt(3), Y1: P.coeff_monomial(q1 * q4) / (2 * sp.sqrt(3)),
+            X2: -P.coeff_monomial(q2**2) / sp.sqrt(3), Y2: -P.coeff_monomial(q2 * q3) / (2 * sp.sqrt(3))}
+    form = sp.expand(G.layout_factor - shape.subs(read)) == 0
+    product = sp.expand(G.determinant - G.constant * sum(q**2 for q in S.quaternion) * sp.Mul(*G.common)
+                        * G.layout_factor) == 0
+    return form, product

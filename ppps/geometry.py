@@ -290,7 +290,7 @@ _PAIRS = ((0, 1), (0, 2), (1, 2))
 
 
 def platform_edge_lengths(design: Design) -> list:
-    """The exact lengths |V1V2|, |V1V3|, |V2V3| of the platform triangle (paper, Eqs. (7)-(9)).
+    """The exact lengths ``|V1V2|``, ``|V1V3|``, ``|V2V3|`` of the platform triangle (paper, Eqs. (7)-(9)).
 
     Examples
     --------
@@ -306,7 +306,7 @@ def platform_edge_lengths(design: Design) -> list:
 def placement_defects(design: Design) -> tuple:
     """What keeps the placement C_i = R V_i + P (paper, Eq. (11)) from being rigid, exactly.
 
-    Returns ``(edges, round_trip)``: the three squared edges |C_i - C_j|^2 minus e^2 reduced modulo
+    Returns ``(edges, round_trip)``: the three squared edges ``|C_i - C_j|^2`` minus e^2 reduced modulo
     the unit norm and the design's field, and for each leg the column
     leg_frame_i [coordinates of C_i in leg frame i] - C_i reduced in the field.  All zero for every
     design: the placed triangle keeps its edges and its vertices round-trip through the leg frames.

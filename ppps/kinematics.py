@@ -292,7 +292,7 @@ def home_joints(design: Design) -> dict:
 def inverse_kinematics_errors(design: Design, poses) -> tuple:
     """(residuals, placement_errors) of :func:`inverse_kinematics` at numeric poses.
 
-    ``residuals[k]`` is the largest |constraint equation| (Eqs. (12)-(17)) at pose k and its joints;
+    ``residuals[k]`` is the largest absolute value of the constraint equations (Eqs. (12)-(17)) at pose k and its joints;
     ``placement_errors`` the largest difference, per pose and leg, between the point built from the
     joints through the leg frame and R V_i + P (Eq. (11)).
 

@@ -86,3 +86,14 @@ def test_wording_follows_the_results():
         nonzero = sum(joints[str(s)] != 0 for s in S.actuated)
         sentence = geometry_words.home_sentence(joints, S.actuated)
         assert sentence.startswith(f"At the home pose {nonzero} of the six" if nonzero else "All six"), sentence
+
+
+def test_general_factorization_form_detects_another_form():
+    import dataclasses
+
+    from ppps.singularity import general_parallel_singularity
+    G = general_parallel_singularity()
+    assert atlas.general_factorization_form(G) == (True, True)
+    q1, q2 = S.quaternion[:2]
+    other = dataclasses.replace(G, layout_factor=G.layout_factor + q1 * q2)
+    assert atlas.general_factorization_form(other) == (False, False)

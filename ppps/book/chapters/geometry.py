@@ -1,9 +1,9 @@
 """The wording of chapter 1, the geometry and the constraint equations: sentences made from its computed results.
 
 Each function takes what ``notebooks/01-geometry.ipynb`` computed (with :mod:`ppps.geometry`,
-:mod:`ppps.kinematics` and :func:`ppps.algebra.compare_printed`) and returns Markdown or LaTeX;
+:mod:`ppps.kinematics` and ``ppps.algebra.compare_printed``) and returns Markdown or LaTeX;
 the template displays or glues it.  Numbers in statements go through :func:`ppps.typeset.sci` and
-:func:`ppps.book.atlas_records.shown_value`.
+``ppps.book.atlas_records.shown_value``.
 """
 from __future__ import annotations
 

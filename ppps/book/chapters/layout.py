@@ -3,7 +3,7 @@
 Each function takes what :func:`ppps.atlas.layout_profile` (and the checks of the profile page)
 computed and returns Markdown or LaTeX for the page ``notebooks/05-layout.ipynb``; the template
 displays or glues it.  Counts are written with :func:`ppps.book.atlas_records.counted`, values
-with :func:`ppps.book.atlas_records.shown_value` and :func:`ppps.book.atlas_records.scientific`.
+with ``ppps.book.atlas_records.shown_value`` and :func:`ppps.book.atlas_records.scientific`.
 """
 from __future__ import annotations
 
