@@ -75,7 +75,10 @@ def test_wording_follows_the_results():
     comps = self_motion_conditions(ppps.Design(leg_angles_deg=(0, 100, -130)))
     first = layout_words.constants_sentence(comps[0])
     assert r"\delta = " in first and r"\xi_{+} = " in first and "discriminant" in first, first
-    assert layout_words.constants_sentence(comps[1], {k for k, _ in comps[0].constants}) == ""
+    assert layout_words.constants_sentence(comps[1], set(comps[0].constants)) == ""
+    # a symbol defined before with another value is defined again
+    changed = type(comps[0])(**{**comps[0].__dict__, "constants": tuple((k, v + 1) for k, v in comps[0].constants)})
+    assert layout_words.constants_sentence(changed, set(comps[0].constants)).count("$ is ") == len(comps[0].constants)
     assert layout_words.constants_sentence(comps[0], set()) == first
     assert atlas_page.gaps_of((50, 100)) == "50°, 50°, 80°"
     assert "$q_1 = 0$" in geometry_words.double_cover_sentence(True, True, (0.0, 0.6, 0.8, 0.0))

@@ -74,24 +74,26 @@ def component_equations(c, comp) -> str:
 
 #: what each named constant of :attr:`ppps.selfmotion.SelfMotionComponent.constants` is, in words
 CONSTANT_WORDS = {
-    "delta": "the square root of the discriminant of the quadratic in $R_{32}^2$ whose roots are the values "
-             "$R_{32}^2$ of the tilts on which a self-motion can lie",
-    "xi_+": r"the square root of that quadratic's root $(-b + \delta)/(2a)$, that is $|R_{32}|$ along this self-motion",
-    "xi_-": r"the square root of that quadratic's root $(-b - \delta)/(2a)$, that is $|R_{32}|$ along this self-motion",
+    "delta": "the square root of the discriminant of the quadratic equation whose roots are the values of $R_{32}^2$ "
+             "on the tilts where the platform can have a self-motion",
+    "xi_+": (r"the square root of that quadratic's root taken with $+\delta$, so that "
+             r"$R_{32} = \pm\xi_{+}$ on this component's tilt"),
+    "xi_-": (r"the square root of that quadratic's root taken with $-\delta$, so that "
+             r"$R_{32} = \pm\xi_{-}$ on this component's tilt"),
 }
 
 
 def constants_sentence(comp, defined=()) -> str:
     r"""The definitions of the named constants of a component's equations, in words, leaving out those
-    ``defined`` already on the page (their symbols); ``""`` when nothing is left.
+    ``defined`` already on the page (as ``(symbol, value)`` pairs); ``""`` when nothing is left.
 
     >>> from types import SimpleNamespace
     >>> comp = SimpleNamespace(constants=((sp.Symbol("delta"), sp.sqrt(5)),))
-    >>> constants_sentence(comp)[:44], constants_sentence(comp, defined={sp.Symbol("delta")})
+    >>> constants_sentence(comp)[:44], constants_sentence(comp, defined=set(comp.constants))
     ('where $\\delta = \\sqrt{5}$ is the square root', '')
     """
     parts = [f"${sp.latex(k)} = {sp.latex(v)}$ is " + CONSTANT_WORDS.get(str(k), "a constant of the design's field")
-             for k, v in comp.constants if k not in defined]
+             for k, v in comp.constants if (k, v) not in defined]
     if not parts:
         return ""
     return "where " + "; and ".join(parts) + " ($R_{32}$ the $(3, 2)$ entry of the rotation matrix)."
