@@ -898,7 +898,8 @@ def base_rotation_equivalence(design: Design, rotated: Design, seed: int = 0, po
 
 
 def factored_determinant_function(design: Design, constant, factors):
-    """det A = constant * prod(f**m) of a design as a numeric function of (q1, q2, q3, q4).
+    """det A of a design, its constant times the product of its factors each to its multiplicity, as a
+    numeric function of (q1, q2, q3, q4).
 
     ``factors`` are (factor, multiplicity) pairs in the design's field (as :attr:`LayoutProfile.factors`).
 
