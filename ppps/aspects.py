@@ -1244,6 +1244,6 @@ def _home_finding(r: Aspects) -> Finding:
         scope=_design_phrase(d)[0].upper() + _design_phrase(d)[1:] + ", legs at "
               + ", ".join(_angle(a) for a in d.leg_angles_deg) + f", edge {d.edge}",
         standing="proved",
-        method="exact signs of R33 and det A at q = 1; a self-motion with tilt R33 = r borders the two aspects with "
-               "the sign of r (all four if r = 0); a path inside an aspect reaches every point of its closure",
+        method="exact signs of R33 and det A at q = 1; a self-motion borders the two aspects with the sign of its "
+               "tilt R33 (all four if its R33 is zero); a path inside an aspect reaches every point of its closure",
         function="ppps.aspects.aspects", checks=tuple(samp))

@@ -349,9 +349,9 @@ def _signed_area_lemma() -> Lemma:
         not_square = H.degree() > 0 and sp.gcd(H, H.diff(S.rho1z)).degree() == 0
         return lagrange and not_square
     return _timed(
-        "signed area", "For any leg directions, τ² − H lies in the ideal of Eq. (18), where τ is twice the signed "
-        "area of the platform's plan view (a polynomial in the joints) and H a polynomial in the heights that is not a "
-        "square. The sign of τ splits the four assembly modes into two pairs, kept or swapped by every Galois "
+        "signed area", "For any leg directions, the square of twice the signed area of the platform's plan view (a "
+        "polynomial in the joints) differs, modulo the ideal of Eq. (18), from a polynomial in the heights that is not "
+        "a square. The sign of that area splits the four assembly modes into two pairs, kept or swapped by every Galois "
         "automorphism, so the Galois group lies in D₄ (the stabiliser of a pairing): solvable by square roots.", check)
 
 
