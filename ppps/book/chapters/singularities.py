@@ -169,7 +169,7 @@ def printed_factor_lines(printed, matches) -> str:
 
 
 def printed_product_sentence(cmp) -> str:
-    """The printed product of Eq. (21) against det A, from :func:`ppps.algebra.compare_printed`."""
+    """The printed product of Eq. (21) against det A, from ``ppps.algebra.compare_printed``."""
     return (f"Printed product against $\\det\\mathbf A$: **{cmp.verdict}**"
             + (f", printed $=$ ${sp.latex(cmp.constant)}\\,\\det\\mathbf A$" if cmp.constant not in (None, 1) else "")
             + (" on unit quaternions." if cmp.needs_unit_norm else "."))
