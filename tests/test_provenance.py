@@ -146,3 +146,12 @@ def test_footer_names_the_authors_of_citation_cff(built_book):
     for page in ("intro.html", "01-geometry.html"):
         footer = (HTML / page).read_text(encoding="utf-8").split("ppps-footer-authors", 1)
         assert len(footer) == 2 and all(a in footer[1][:1000] for a in who), f"{page}: footer lacks {who}"
+
+
+def test_every_figure_and_table_is_numbered_as_the_books(chapters):
+    """Numbers carry their chapter ("Figure 2.1", "Table 6.2"), on the variants' pages too: no page has a
+    "Figure 1" that could be read as the paper's Figure 1."""
+    for name, html in chapters.items():
+        numbers = re.findall(r'<span class="caption-number">((?:Figure|Table) [\d.]+)\s*</span>', html)
+        bare = [n for n in numbers if "." not in n.split()[1].rstrip(".")]
+        assert not bare, f"{name}: numbered without the chapter: {bare}"

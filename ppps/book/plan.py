@@ -319,7 +319,9 @@ def toc_yaml(runs: list[Run], base: Path | None = None) -> str:
     _atlas_sections(parts, runs)
     groups = variants_of(runs)
     if groups:
-        parts[at] = {"caption": VARIANTS_CAPTION, "chapters": [
+        # numbered after the study's chapters: a variant's figures and tables are numbered as the book's
+        # (e.g. "Figure 6.1"), never "Figure 1" beside the paper's Figure 1
+        parts[at] = {"caption": VARIANTS_CAPTION, "numbered": True, "chapters": [
             {"file": f"{VARIANT_PAGES.name}/{name}", "sections": [{"file": r.output} for r in mine]}
             for name, mine in groups.items()]}
     else:
