@@ -51,6 +51,10 @@ def _poll(page, probe, done, limit_s=LIMIT_S):
     return value
 
 
+#: The coordinates a plotly view draws (every trace's x, y, z), as one string.
+_PLOTTED = "(id) => JSON.stringify(document.getElementById(id).data.map(t => [t.x, t.y, t.z]))"
+
+
 def _drawn(colours) -> bool:
     return colours[0] >= DRAWN[0] and colours[1] >= DRAWN[1]
 
@@ -76,12 +80,13 @@ def drawn(browser, server, built_book):  # noqa: F811
         moved = None
         robot = [w for w in views if w["name"].endswith("-robot")]
         if robot:
-            el = robot[0]["element"].locator(".gl-container canvas").first
-            before = el.screenshot()
-            # Plotly.animate's promise resolves once the frame is drawn; then poll for the changed picture
+            view_id = f"ppps-view-{robot[0]['name']}"
+            before = page.evaluate(_PLOTTED, view_id)
+            # moved along its frames: Plotly.animate's promise resolves once the frame is applied; then the
+            # plotted robot (the traces' coordinates) must be another than before, polled up to the limit
             page.evaluate("(id) => Plotly.animate(id, ['f6'], {mode: 'immediate', frame: {duration: 0, redraw: true},"
-                          " transition: {duration: 0}})", f"ppps-view-{robot[0]['name']}")
-            moved = _poll(page, lambda: el.screenshot() != before, bool)
+                          " transition: {duration: 0}})", view_id)
+            moved = _poll(page, lambda: page.evaluate(_PLOTTED, view_id) != before, bool)
         for w in views:
             w.pop("element")
         out[name] = {"views": views, "scripts": scripts, "moved": moved, "problems": problems,

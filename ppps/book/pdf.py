@@ -198,6 +198,11 @@ _PREPARE = r"""(facts) => {
   document.head.appendChild(style);
   // the permalink signs (a.headerlink: '#' after headings and captions) are for the screen only
   document.querySelectorAll('a.headerlink').forEach(a => a.remove());
+  // in a caption the sign can also stand as a bare text node after the caption's text
+  document.querySelectorAll('caption, figcaption, figcaption > p').forEach(c => {
+    const last = c.lastChild;
+    if (last && last.nodeType === Node.TEXT_NODE && last.textContent.trim() === '#') last.remove();
+  });
   // hidden code cells stay closed; every figure image is loaded before printing
   document.querySelectorAll('details').forEach(d => { d.open = false; });
   return {chapters: chapters.length, left_out: left,
