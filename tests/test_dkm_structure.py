@@ -199,7 +199,9 @@ def test_branch_discriminants_differ_by_the_lambda_product():
         disc = t["a"]**2 + t["b"]**2 - t["d"][..., None]**2
         th = np.radians(np.array([float(a) for a in angles]))
         n = np.stack([-np.sin(th), np.cos(th)], 1)
-        lam = [np.cross(n[1], n[2]), np.cross(n[2], n[0]), np.cross(n[0], n[1])]
+        def cross(u, v):  # the plane's cross product, a number
+            return u[0] * v[1] - u[1] * v[0]
+        lam = [cross(n[1], n[2]), cross(n[2], n[0]), cross(n[0], n[1])]
         expected = 2 * np.sqrt(3) * float(edge)**2 * np.prod(lam) * t["r3"][..., 0, 2]
         assert np.allclose(disc[..., 0] - disc[..., 1], expected, atol=1e-9), angles
 
