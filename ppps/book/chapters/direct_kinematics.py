@@ -75,16 +75,19 @@ def quartic_text(P, lead, K) -> str:
             f"${lead_vars}$ and is " + tex_or_size(lead, 400) + ".")
 
 
-def roots_text(check: dict) -> str:
-    """What the round trip through the solver found (:func:`ppps.dkm.quartic_root_check`)."""
+def roots_text(check: dict, degree: int) -> str:
+    """What the round trip through the solver found (:func:`ppps.dkm.quartic_root_check`); ``degree`` is the
+    DKM polynomial's degree in rho1x."""
     n = check["n"]
+    kept = (f"so the degree is {degree} at every sampled input" if check["lc_min"] > 0 else
+            "so at some sampled input the polynomial's degree drops")
     return (f"The solver recovers {check['recovered']} of {n} random poses among its assembly modes. "
             f"At each pose the polynomial, divided by its largest coefficient, is at most {scientific(check['vanish'])} "
             f"at the pose's $\\rho_{{1x}}$. Four real assembly modes occurred at {check['four_mode_cases']} of the {n} "
             f"poses; in {check['matched']} of them the polynomial divided by its leading coefficient equals "
             "$\\prod_k(\\rho_{1x}-\\rho_{1x}^{(k)})$ over the four modes $k$ (its four roots are exactly the modes' "
             f"$\\rho_{{1x}}$). Smallest absolute value of the leading coefficient over the sample: "
-            f"{scientific(check['lc_min'], 2)}, so the degree is four at generic inputs.")
+            f"{scientific(check['lc_min'], 2)}, {kept}.")
 
 
 def equal_heights_text(q: dict) -> str:
@@ -358,7 +361,7 @@ def _direction_text(label: str, recs: list) -> str:
         txt += " no isolated mode is found"
     return txt + (f"; the tolerance-based test reports a self-motion for $\\varepsilon\\le {typeset.sci(flagged, 0)}$ "
                   "although the exact solution set is finite there." if flagged is not None else
-                  "; the solver never reports a self-motion for $\\varepsilon>0$.")
+                  "; at none of the sampled $\\varepsilon>0$ does the solver report a self-motion.")
 
 
 def perturbation_text(studies: dict, finite_counts, at_zero: dict) -> str:
