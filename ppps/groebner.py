@@ -223,21 +223,15 @@ def _singular_basis(polys, gens, order):
     return tuple(out)
 
 
-def _singular_eliminate(polys, eliminated, kept, label):
-    """Singular's ``eliminate`` (degree order), then the reduced lex basis in the kept variables."""
+def _singular_eliminate(polys, eliminated, kept, label, over_field: bool = True):
+    """Singular's ``eliminate`` (degree order), then the reduced lex basis in the kept variables
+    (``over_field``: see :func:`_singular_elimination_script`)."""
     polys, gens = _check_polys(polys, tuple(eliminated) + tuple(kept))
     if "singular" not in available_engines():
         raise RuntimeError("engine 'singular' is not available here")
     lifted, extras, relations = algebraic_tower(polys)
-    polys = lifted + relations
     kept_all = tuple(kept) + tuple(e for e in extras if e not in kept)
-    names = ",".join(map(str, tuple(eliminated) + kept_all))
-    body = ",\n".join(str(sp.expand(sp.fraction(sp.together(sp.expand(p)))[0])).replace("**", "^") for p in polys)
-    product = "*".join(map(str, eliminated))
-    script = (f"ring r = 0, ({names}), dp;\noption(redSB);\nideal I = {body};\n"
-              f"ideal E = eliminate(I, {product});\n"
-              f"ring s = 0, ({','.join(map(str, kept_all))}), lp;\noption(redSB);\nideal E = imap(r, E);\n"
-              "ideal G = std(E);\nint i; for (i = 1; i <= size(G); i++) { print(G[i]); }\nquit;\n")
+    script = _singular_elimination_script(lifted, extras, relations, tuple(eliminated), tuple(kept), over_field)
     start = time.perf_counter()
     exprs = _run_singular(script, kept_all)
     seconds = time.perf_counter() - start
@@ -246,6 +240,41 @@ def _singular_eliminate(polys, eliminated, kept, label):
     used = set().union(*(e.free_symbols for e in exprs)) if exprs else set()
     gens = tuple(g for g in kept_all if g in kept or g in used)
     return TimedBasis(exprs, gens, "lex", seconds, "singular", label)
+
+
+def _singular_integral(p) -> str:
+    """``p`` with its denominators cleared, in Singular's syntax (Singular reads "g^2/3" as g^(2/3))."""
+    return str(sp.expand(sp.fraction(sp.together(sp.expand(p)))[0])).replace("**", "^")
+
+
+def _singular_elimination_script(lifted, extras, relations, eliminated, kept, over_field: bool = True) -> str:
+    """The Singular script of :func:`_singular_eliminate`: ``eliminate`` in a degree order, then the
+    reduced lex basis (leading coefficients 1) in the kept variables, printed one element a line.
+
+    With one algebraic constant (a design's generator gamma_N and its minimal polynomial, the usual
+    case) Singular computes over the number field itself, the constant a parameter with ``minpoly``:
+    the reduced basis of the same ideal, its coefficients reduced modulo the minimal polynomial, as
+    with the constant a variable smallest in lex order, and often a hundred times faster.  With several
+    constants, or without ``over_field``, each is a variable with its relation.
+    """
+    product = "*".join(map(str, eliminated))
+    single = over_field and (len(extras) == 1 and len(relations) == 1 and extras[0] not in kept
+              and relations[0].free_symbols == {extras[0]})
+    if single:
+        (a,), minpoly = extras, _singular_integral(relations[0])
+        ground, ext = f"(0,{a})", f"minpoly = {minpoly};\n"
+        body, small = ",\n".join(map(_singular_integral, lifted)), kept
+    else:
+        ground, ext = "0", ""
+        body = ",\n".join(map(_singular_integral, list(lifted) + list(relations)))
+        small = tuple(kept) + tuple(e for e in extras if e not in kept)
+    names = ",".join(map(str, tuple(eliminated) + tuple(small)))
+    # the rings' names are not names of variables (K_12's constant is the variable s)
+    return (f"ring ppps_dp = {ground}, ({names}), dp;\n{ext}option(redSB);\nideal I = {body};\n"
+            f"ideal E = eliminate(I, {product});\n"
+            f"ring ppps_lp = {ground}, ({','.join(map(str, small))}), lp;\n{ext}option(redSB);\n"
+            "ideal E = imap(ppps_dp, E);\n"
+            "ideal G = simplify(std(E), 1);\nint i; for (i = 1; i <= size(G); i++) { print(G[i]); }\nquit;\n")
 
 
 def _singular_stdout(script: str) -> str:

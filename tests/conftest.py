@@ -36,10 +36,10 @@ from ppps.book import HTML, ROOT
 settings.register_profile("ppps", derandomize=True, database=None, print_blob=True)
 settings.load_profile("ppps")
 
-#: Never copied: the virtualenv, version control, caches of tools, and generated output that a
+#: Never copied: the virtualenv, caches of tools, and generated output that a
 #: copy either rebuilds or must not see (failed notebooks, screenshots, Sphinx staging).
-_SKIP_TOP = {".venv", ".git", ".pytest_cache", ".hypothesis"}
-_SKIP_BUILD = {"html", ".staging", ".html-new", ".html-old", "failed", "screenshots"}
+_SKIP_TOP = {".venv", ".pytest_cache", ".hypothesis"}
+_SKIP_BUILD = {"html", ".staging", ".html-new", ".html-old", ".html-previous", "failed", "screenshots"}
 
 
 #: A test that needs the built book (through these fixtures, directly or not) is marked ``book``;

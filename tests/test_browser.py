@@ -2,8 +2,9 @@
 
 The HTML in ``_build/html`` is served on 127.0.0.1 and opened in headless Chromium (Debian's
 package, driven by Playwright).  Any request to another host is aborted and counted as a failure,
-so these tests also prove that the book works offline.  A full-page screenshot of each page is
-saved under ``_build/screenshots/`` for a human to look at.
+so these tests also prove that the book works offline.  Each page is loaded once, at 1280 px, and
+narrowed to 800 px after the checks made at 1280; a screenshot of each page from its top at each width is saved under
+``_build/screenshots/`` for a human to look at.
 """
 from __future__ import annotations
 
@@ -140,48 +141,62 @@ _OVERFLOWING = """() => {
 _MATH_SOURCES = "() => document.querySelectorAll('.math, .MathJax_Preview, span.math, div.math').length"
 
 
-@pytest.fixture(scope="module")
-def overflow(browser, server, visits):
-    """``{width: {page: {"cut": [...], "scroll": [...]}}}`` for every page at every width of WIDTHS.
+#: A screenshot's height at most: JPEG's limit is 65 535 px, and no one looks at more of one image (the
+#: API page is over 250 000 px tall; its screenshot shows the top quarter).
+SHOT_HEIGHT = 65_000
 
-    The 1280 px layout is measured and screenshotted by :func:`visits` (each page is loaded once at
-    that width); each narrower one is loaded again at its width here and saved as ``<page>-<width>.png``.
-    """
-    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-    out = {1280: {name: v["overflow"] for name, v in visits.items()}}
-    for width in (w for w in WIDTHS if w != 1280):
-        context = browser.new_context(viewport={"width": width, "height": 900})
-        context.set_default_timeout(TIMEOUT_MS)
-        context.route("**/*", lambda route: route.continue_() if urlparse(route.request.url).hostname == "127.0.0.1"
-                      or route.request.url.startswith("data:") else route.abort())
-        page = context.new_page()
-        out[width] = {}
-        for name in _pages():
-            page.goto(f"{server}/{name}", wait_until="load")
-            page.wait_for_load_state("networkidle")
-            _wait_for_mathjax(page)
-            out[width][name] = page.evaluate(_OVERFLOWING)
-            page.screenshot(path=str(SCREENSHOTS / f"{Path(name).stem}-{width}.png"), full_page=True)
-        context.close()
-    return out
+
+def _screenshot(page, stem: str) -> Path:
+    """A screenshot of the page from its top, ``SHOT_HEIGHT`` px at most: JPEG, which Chromium encodes
+    several times faster than PNG for a tall page."""
+    width, height = page.evaluate("() => [document.documentElement.scrollWidth, document.documentElement.scrollHeight]")
+    path = SCREENSHOTS / f"{stem}.jpg"
+    page.screenshot(path=str(path), full_page=True, type="jpeg", quality=85,
+                    clip={"x": 0, "y": 0, "width": width, "height": min(height, SHOT_HEIGHT)})
+    return path
+
+
+#: After the viewport changed: two animation frames for the layout, then every plotly figure (in the page
+#: or in a frame of it) resized to its new container, so what is measured is the page as laid out at the width.
+_SETTLE = """async () => {
+  const frame = () => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
+  await frame();
+  const resize = w => { try { return w.Plotly ? [...w.document.querySelectorAll('.js-plotly-plot')]
+                        .map(el => w.Plotly.Plots.resize(el)) : []; } catch (e) { return []; } };
+  const waits = resize(window);
+  for (const f of document.querySelectorAll('iframe')) { try { waits.push(...resize(f.contentWindow)); } catch (e) {} }
+  await Promise.all(waits);
+  await frame();
+}"""
+
+
+@pytest.fixture(scope="module")
+def overflow(visits):
+    """``{width: {page: {"cut": [...], "scroll": [...]}}}`` for every page at every width of WIDTHS,
+    as :func:`visits` measured them."""
+    return {w: {name: v["overflow"][w] for name, v in visits.items()} for w in WIDTHS}
 
 
 @pytest.fixture(scope="module")
 def visits(browser, server):
-    """Open every page once; keep the results for the checks below."""
+    """Open every page once and keep the results for the checks below.
+
+    The page is loaded at 1280 px and measured there (code toggles closed), then narrowed to each
+    other width of WIDTHS (the same page: CSS, MathJax's output and the figures lay out again, plotly's
+    after its own resize) and measured again; a screenshot is saved at each width (:func:`_screenshot`),
+    ``<page>.jpg`` at 1280 px and ``<page>-<width>.jpg`` at the others.
+    """
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
     results = {}
     for name in _pages():
         v = PageVisit(browser, f"{server}/{name}")
         page = v.page
         _wait_for_mathjax(page)
-        overflowing = page.evaluate(_OVERFLOWING)  # at 1280 px, as loaded (code toggles closed)
-        # load lazy images: scroll through the whole page
-        page.evaluate("async () => { for (let y = 0; y < document.body.scrollHeight; y += 600) "
-                      "{ window.scrollTo(0, y); await new Promise(r => setTimeout(r, 30)); } window.scrollTo(0, 0); }")
+        overflowing = {1280: page.evaluate(_OVERFLOWING)}  # as loaded (code toggles closed)
+        # load every image now, lazy ones included (as scrolling to each would)
+        page.evaluate("() => document.querySelectorAll('img[loading=lazy]').forEach(i => { i.loading = 'eager'; })")
         page.wait_for_function("() => [...document.images].every(i => i.complete)")
         info = {
-            "problems": list(v.problems),
             "images": page.evaluate("() => [...document.images].map(i => [i.getAttribute('src').slice(0, 80), "
                                     "i.complete, i.naturalWidth])"),
             "math_sources": page.evaluate(_MATH_SOURCES),
@@ -189,9 +204,15 @@ def visits(browser, server):
             "mathjax_errors": page.locator("mjx-merror, [data-mjx-error]").count(),
             "text": page.evaluate(_VISIBLE_TEXT),
             "animations": _play_animations(page),
-            "overflow": overflowing,
         }
-        page.screenshot(path=str(SCREENSHOTS / f"{Path(name).stem}.png"), full_page=True)
+        shots = [_screenshot(page, Path(name).stem)]
+        for width in (w for w in WIDTHS if w != 1280):
+            page.set_viewport_size({"width": width, "height": 900})
+            page.evaluate(_SETTLE)
+            overflowing[width] = page.evaluate(_OVERFLOWING)
+            shots.append(_screenshot(page, f"{Path(name).stem}-{width}"))
+        info["overflow"] = overflowing
+        info["screenshots"] = shots
         info["problems"] = list(v.problems)
         results[name] = info
         v.close()
@@ -277,6 +298,20 @@ def test_the_overflow_check_tells_a_wide_formula_from_a_fitting_one(browser, tmp
     assert results["scrolls.html"]["scroll"]
 
 
+def test_the_overflow_check_sees_a_block_that_only_a_narrower_window_cuts(browser, tmp_path, tools):
+    """The page narrowed as :func:`visits` narrows it: a 1000 px block fits at 1280 px and is cut at 800 px."""
+    (tmp_path / "narrow.html").write_text("<html><body style='margin:0'><article class='bd-article'>"
+                                          "<div style='width:1000px'>a block</div></article></body></html>")
+    with tools.serve(tmp_path) as url:
+        v = PageVisit(browser, f"{url}/narrow.html")
+        wide = v.page.evaluate(_OVERFLOWING)
+        v.page.set_viewport_size({"width": 800, "height": 900})
+        v.page.evaluate(_SETTLE)
+        narrow = v.page.evaluate(_OVERFLOWING)
+        v.close()
+    assert not wide["cut"] and narrow["cut"], (wide, narrow)
+
+
 def test_animations_run(visits):
     """Pages need not have an animation; every animation a page has must play."""
     bad = {n: v["animations"] for n, v in visits.items() if not all(v["animations"])}
@@ -291,8 +326,10 @@ def test_direct_kinematics_page_has_a_running_animation(visits):
 
 
 def test_screenshots_saved(visits):
-    for n in visits:
-        assert (SCREENSHOTS / f"{Path(n).stem}.png").stat().st_size > 10_000
+    for n, v in visits.items():
+        assert len(v["screenshots"]) == len(WIDTHS), (n, v["screenshots"])
+        for shot in v["screenshots"]:
+            assert shot.stat().st_size > 10_000, shot
 
 
 

@@ -1,4 +1,5 @@
 """Tests of ppps.groebner: the elimination of Eq. (23), its engines, certificates and components."""
+import inspect
 import shutil
 
 import numpy as np
@@ -211,6 +212,22 @@ def test_singular_agrees_with_sympy(with_norm):
     sym = so.self_motion_elimination(DESIGN, with_unit_norm=with_norm, engine="sympy")
     sing = so.self_motion_elimination(DESIGN, with_unit_norm=with_norm, engine="singular")
     assert _in_s(sing) == _in_s(sym)
+
+
+@pytest.mark.skipif(shutil.which("Singular") is None, reason="Singular is not installed")
+@pytest.mark.parametrize("angles", [(0, 75, 150)])
+def test_singular_over_the_number_field_gives_the_basis_with_the_generator_a_variable(angles, monkeypatch):
+    """Singular's elimination over Q(gamma_N) (``minpoly``) and over Q with gamma_N the smallest variable:
+    the same reduced lex basis, for layouts whose field needs a generator of degree above two."""
+    calls, singular = [], gb._singular_eliminate
+    monkeypatch.setattr(gb, "_singular_eliminate", lambda *a, **k: calls.append(a) or singular(*a, **k))
+    inspect.unwrap(so._elimination)(ppps.Design(angles), 0, True, "singular")  # uncached: the chapter's call
+    (system, eliminated, kept, label), = calls
+    assert any(str(v).startswith("gamma") for p in system for v in p.free_symbols), system
+    over_field = singular(system, eliminated, kept, label)
+    as_variable = singular(system, eliminated, kept, label, over_field=False)
+    assert over_field.exprs and over_field.exprs == as_variable.exprs, (over_field.exprs, as_variable.exprs)
+    assert over_field.gens == as_variable.gens
 
 
 # --- input validation ----------------------------------------------------------------

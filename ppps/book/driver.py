@@ -422,9 +422,11 @@ def build_html(runs: list[Run], force: bool = False) -> tuple[bool, str]:
     Skipped when the HTML of the same inputs (see :func:`html_key`) is already in ``_build/html``.
     """
     key = html_key()
-    key_file = HTML / ".ppps-html-key"
-    if not force and key_file.exists() and key_file.read_text() == key and (HTML / "index.html").exists():
+    if not force and _html_key_of(HTML) == key:
         return True, "unchanged"
+    if not force and _html_key_of(PREVIOUS_HTML) == key:  # e.g. a variant added, then removed again
+        _swap_in(PREVIOUS_HTML)
+        return True, "restored"
     STAGING.mkdir(parents=True, exist_ok=True)
     staged = STAGING / "_build" / "html"
     if staged.exists():  # pages of runs no longer in the plan must not linger
@@ -447,13 +449,33 @@ def build_html(runs: list[Run], force: bool = False) -> tuple[bool, str]:
     except RuntimeError as exc:  # the package could not be built
         return False, str(exc)
     (tmp / ".ppps-html-key").write_text(key)
+    _swap_in(tmp)
+    return True, ""
+
+
+#: the build that the last one replaced, kept whole: a build whose inputs are that one's again (a
+#: variant removed after it was added) takes it back instead of running Sphinx
+PREVIOUS_HTML = BUILD / ".html-previous"
+
+
+def _html_key_of(folder: Path) -> str | None:
+    """The :func:`html_key` a finished build in ``folder`` was made from (None: no finished build)."""
+    key_file = folder / ".ppps-html-key"
+    return key_file.read_text() if key_file.exists() and (folder / "index.html").exists() else None
+
+
+def _swap_in(folder: Path) -> None:
+    """Make the finished build ``folder`` the site; the site it replaces becomes :data:`PREVIOUS_HTML`."""
     old = BUILD / ".html-old"
-    if HTML.exists():
-        HTML.rename(old)
-    tmp.rename(HTML)
     if old.exists():
         shutil.rmtree(old)
-    return True, ""
+    if HTML.exists():
+        HTML.rename(old)
+    folder.rename(HTML)
+    if PREVIOUS_HTML.exists():
+        shutil.rmtree(PREVIOUS_HTML)
+    if old.exists():
+        old.rename(PREVIOUS_HTML)
 
 
 #: files of the repository the site serves at its root, for rerunning a page from the site alone
@@ -496,9 +518,10 @@ def _publish(runs: list[Run], force: bool, t0: float) -> int:
     _generate_pages(runs)
     t1 = time.perf_counter()
     ok, problems = build_html(runs, force=force)
-    if ok and problems == "unchanged":
-        print(f"HTML unchanged (same inputs as the last build); total {time.perf_counter() - t0:.1f}s: "
-              f"{HTML.relative_to(ROOT)}/index.html", flush=True)
+    if ok and problems in ("unchanged", "restored"):
+        said = ("unchanged (same inputs as the last build)" if problems == "unchanged"
+                else "restored from the build before the last one (the same inputs)")
+        print(f"HTML {said}; total {time.perf_counter() - t0:.1f}s: {HTML.relative_to(ROOT)}/index.html", flush=True)
         return 0
     if not ok:
         print("error: the strict book build failed (warnings are errors):", file=sys.stderr)
