@@ -355,10 +355,10 @@ def _parallel_singularity(design: Design):
     sqrt3 = K.to_generator(sp.sqrt(3))
     layout = K.reduce(sp.expand(G.layout_factor.xreplace({sp.sqrt(3): sqrt3}).xreplace(values)))
     constant = K.to_generator(G.constant.xreplace(values))
-    # the specialized general result must be this design's det A (computed directly)
-    det = K.to_generator(_det_A(design))
+    # the specialized general result must be this design's det A: compared exactly at a few orientations
+    # (the whole polynomial is compared by det_A_factorization, which chapter 3 shows)
     product = constant * (unit_norm() + 1) * sp.Mul(*G.common) * layout
-    if K.reduce(sp.expand(det - product)) != 0:  # pragma: no cover - guards the general result
+    if not _agrees_at_orientations(design, product):  # pragma: no cover - guards the general result
         raise RuntimeError(f"design {design.name!r}: det A differs from the specialized general factorization")
     factors = [(f, 1) for f in G.common]
     if layout == 0:
@@ -373,6 +373,40 @@ def _parallel_singularity(design: Design):
     factors = [(K.from_generator(f), m) for f, m in factors]
     factors.sort(key=_order_key)
     return _tidy_constant(constant), factors
+
+
+#: how many orientations :func:`_agrees_at_orientations` compares at, and the seed that draws them
+GUARD_ORIENTATIONS, GUARD_SEED = 3, 2018
+
+
+def _agrees_at_orientations(design: Design, product) -> bool:
+    """Whether det A of ``design`` equals ``product`` (a polynomial in q over the design's field, in the
+    generator's form) at :data:`GUARD_ORIENTATIONS` rational quaternions, exactly.
+
+    Both sides are homogeneous of degree six in q, so no unit norm is needed.  Two different such
+    polynomials agree at a random point whose coordinates are drawn from over a hundred values with
+    probability at most 6/100 (Schwartz-Zippel), at three independent points at most 2.2 x 10^-4: a guard, cheap at
+    any layout (a 6 x 6 determinant of field numbers, not of polynomials); :func:`det_A_factorization`
+    makes the exact comparison of the whole polynomials.
+
+    Examples
+    --------
+    >>> from ppps import paper_design
+    >>> K = paper_design().field
+    >>> _agrees_at_orientations(paper_design(), K.to_generator(_det_A(paper_design())))
+    True
+    """
+    import random
+
+    K = design.field
+    A = _jacobians(design)[0].applyfunc(K.to_generator)
+    rng = random.Random(GUARD_SEED)
+    for _ in range(GUARD_ORIENTATIONS):
+        point = {v: sp.Rational(rng.randint(-50, 50), rng.randint(1, 50)) for v in S.quaternion}
+        det = K.reduce(sp.expand(A.xreplace(point).det(method="berkowitz")))
+        if K.reduce(sp.expand(det - product.xreplace(point))) != 0:
+            return False
+    return True
 
 
 def _tidy_constant(c):

@@ -151,3 +151,16 @@ def test_wording_functions_say_what_the_numbers_say():
     assert "cannot reach" in words.posture_text(-1.0, "flipped", False)
     assert "can reach" in words.posture_text(0.5, "tilted", False)
     assert set(words.PRINTED) >= {"eq-18", "claim-dkm-quartic", "fig-2", "claim-numerical-miss"}
+
+
+def test_the_closing_sentence_on_the_paper_follows_the_results():
+    """Each part of the summary's sentence on the paper's claims comes from a result of the run."""
+    from ppps.book.chapters.direct_kinematics import paper_closing
+
+    r = dict(same_ideal=True, motions=[{"cardanic": True}], n_families=2, home_isolated=True, eq19_constant=sp.Integer(-4))
+    held = paper_closing(r)
+    assert "confirms its three conditions and the Cardanic motion" in held and "$-4$ times" in held
+    assert "are assembly modes at the home actuated values" in held and "isolated mode the motion never reaches" in held
+    failed = paper_closing(dict(r, same_ideal=False, motions=[{"cardanic": False}], n_families=0, home_isolated=False))
+    assert "does not confirm its three conditions, not the Cardanic motion" in failed
+    assert "no moving platform is an assembly mode" in failed and "is not one of the isolated modes" in failed

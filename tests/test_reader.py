@@ -49,7 +49,7 @@ TEXT_PATTERNS = {
     "timing": re.compile(r"\(\s*\d+(?:\.\d+)?\s*(?:s|ms|sec|seconds)\s*\)|\b\d+\.\d+\s*(?:s|ms)\b(?![\w-])"),
     # counts a program wrote without choosing the number of the noun
     "count grammar": re.compile(r"\b(?!sqrt)[a-z]{4,}\(s\)|\b(?:[Oo]ne|1) [\w-]+(?: [\w-]+)?, (?:one|1) of them\b|\beach of the one\b"
-                                r"|\bsizes \d+(?:, \d+)+|\b[Ff]or the design paper\b|\b1 of them\b"),
+                                r"|\b(?:sizes|sets of) \d+(?:, \d+)+(?! and)|\b[Ff]or the design paper\b|\b1 of them\b"),
     "rounded zero": re.compile(r"[−-]0\.0+(?![\d])"),
     "trailing zeros": re.compile(r"(?<![\w.])\d+\.0{4,}(?!\d)"),
     # a smallest singular value or residual below 10⁻²⁰ is a zero to working precision, not a value
@@ -180,6 +180,7 @@ def _page(body: str) -> str:
     ("<p>One self-motion component, one of them real.</p>", "count grammar"),
     ("<p>for each of the one elimination</p>", "count grammar"),
     ("<p>finite solution sets of sizes 2, 4.</p>", "count grammar"),
+    ("<p>a solver sees finite sets of 2, 4 modes</p>", "count grammar"),
     ("<p>For the design paper the map</p>", "count grammar"),
     ("<p>this design’s −0.0000 tilt</p>", "rounded zero"),
     ("<p>fitted radius 0.5774, ratio 2.000000).</p>", "trailing zeros"),

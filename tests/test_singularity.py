@@ -227,3 +227,15 @@ def test_paper_uncontrolled_motions():
     g = sg.twist_geometry(sg.uncontrolled_twists(d, [pose[k] for k in ("q1", "q2", "q3", "q4")])[0], d, pose)
     assert g["kind"] == "screw" and g["horizontal"] and g["in_platform_plane"], g
     assert abs(g["pitch"] - 1 / (2 * np.sqrt(3))) < 1e-12, g["pitch"]
+
+
+@pytest.mark.parametrize("angles", [(0, 120, -120), (0, 75, 150)])
+def test_the_guard_of_the_factorization_tells_det_A_from_another_sextic(angles):
+    """The exact comparison at a few orientations accepts det A itself and rejects a changed sextic."""
+    design = ppps.Design(angles)
+    K = design.field
+    det = K.to_generator(sg._det_A(design))
+    q1 = S.quaternion[0]
+    assert sg._agrees_at_orientations(design, det)
+    assert not sg._agrees_at_orientations(design, 2 * det)
+    assert not sg._agrees_at_orientations(design, det + q1**4 * (q1**2 + S.quaternion[1]**2))

@@ -73,6 +73,7 @@ def test_a_readme_variant_command_adds_its_pages_and_leaves_the_paper_alone(repo
     ledger = (root / "book" / "verification.md").read_bytes()
     paper = _paper_state(root)
     site = tools.tree_digest(root / "_build" / "html")
+    new_variant = name not in {r.variant for r in load_plan(root / "book" / "runs.yml")}
     proc = tools.run_driver(root, *args, timeout=1800)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     # only the variant's runs were executed
@@ -105,12 +106,14 @@ def test_a_readme_variant_command_adds_its_pages_and_leaves_the_paper_alone(repo
         assert f'href="{s}--{name}.html"' in variants_part
         title = re.search(r"<title>(.*?)</title>", page.read_text(encoding="utf-8")).group(1)
         assert f"(variant {name})" in title, title
-    # and it can be removed again, pages included, the paper still untouched: the inputs are the book's
-    # before the command, so its site comes back as it was, without another Sphinx build
+    # and it can be removed again, pages included, the paper still untouched; a variant the book did not
+    # have leaves the book's inputs as they were before the command, so its site comes back as it was,
+    # without another Sphinx build
     proc = tools.run_driver(root, "--remove-variant", name)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert "HTML restored from the build before the last one" in proc.stdout, proc.stdout
-    assert tools.tree_digest(html) == site, "the site after removing the variant is not the one before it"
+    if new_variant:
+        assert "HTML restored from the build before the last one" in proc.stdout, proc.stdout
+        assert tools.tree_digest(html) == site, "the site after removing the variant is not the one before it"
     assert not list(html.glob(f"*--{name}.html")) and not (html / "variants" / f"{name}.html").exists()
     assert not list((root / "book").glob(f"*--{name}.*"))
     assert (root / "book" / "verification.md").read_bytes() == ledger

@@ -227,16 +227,15 @@ class RunParameters:
             return ", ".join(one(v) for v in value)
         return one(value)
 
-    def _repr_html_(self):
-        import html
+    def _repr_markdown_(self):
+        """The parameters as a numbered table with its caption (:func:`ppps.book.record.table`)."""
+        from .record import table
 
         # an empty design name means "named from the parameters": the row shows the name the design got
         shown = {k: (self.design.name if k == "design_name" and not v else v) for k, v in self.values.items()}
-        rows = "".join(f"<tr><td><code>{html.escape(k)}</code></td><td>{html.escape(self.shown_value(k, v))}</td></tr>"
-                       for k, v in shown.items())
-        return ("<p>This page was computed with these parameters:</p>"
-                f"<table class='ppps-parameters'><thead><tr><th>parameter</th><th>value</th></tr></thead>"
-                f"<tbody>{rows}</tbody></table>")
+        rows = "\n".join(f"| `{k}` | {self.shown_value(k, v).replace('|', '&#124;')} |" for k, v in shown.items())
+        return table("The parameters this page was computed with.", "| parameter | value |\n|---|---|\n" + rows,
+                     css_class="ppps-parameters").data
 
     def __repr__(self):
         return "RunParameters(" + ", ".join(f"{k}={v!r}" for k, v in self.values.items()) + ")"

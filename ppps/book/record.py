@@ -376,11 +376,12 @@ def within_budget(step: str, function, *args, item_id: str | None = None, instea
         return None, shown
 
 
-def table(caption: str, rows: str, label: str = ""):
+def table(caption: str, rows: str, label: str = "", css_class: str = ""):
     r"""A Markdown table of a page (``| a | b |`` lines) with its number and caption, for ``display``.
 
     The table goes into a MyST ``table`` directive, so Sphinx numbers it ("Table 3") as it numbers the
-    figures; ``label`` (a page-unique name, ``@run@-...`` in a template) makes it a target of ``{numref}``.
+    figures; ``label`` (a page-unique name, ``@run@-...`` in a template) makes it a target of ``{numref}``,
+    ``css_class`` gives the table a class of the book's style sheet.
 
     Examples
     --------
@@ -395,6 +396,7 @@ def table(caption: str, rows: str, label: str = ""):
     """
     from IPython.display import Markdown
 
-    head = [f"```{{table}} {caption}", ":align: left"] + ([f":name: {label}"] if label else [])
+    head = ([f"```{{table}} {caption}", ":align: left"] + ([f":name: {label}"] if label else [])
+            + ([f":class: {css_class}"] if css_class else []))
     return Markdown("\n".join(head + ["", rows.strip("\n"), "```"]))
 

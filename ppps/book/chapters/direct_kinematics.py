@@ -10,7 +10,7 @@ from ppps.book.atlas_records import counted, counted_of, number_word, scientific
 __all__ = ["design_sentence", "distance_text", "quartic_text", "equal_heights_text", "branches_text",
            "component_heading", "components_text", "component_table", "home_pieces", "home_text", "axes_text",
            "posture_text", "motion_table", "motion_text", "family_orientation", "cardanic_text",
-           "perturbation_table", "perturbation_text", "map_text", "checks_list", "summary_text", "BRANCH",
+           "perturbation_table", "perturbation_text", "map_text", "checks_list", "summary_text", "paper_closing", "BRANCH",
            "yes", "tex_or_size", "orientation", "PRINTED", "eq19_reason", "equal_heights_reason", "eq19_display", "equation",
            "quartic_failures", "component_failures", "home_failures", "perturbation_failures", "map_failures",
            "distance_failures", "height_failures", "motion_failures", "components_markdown", "fig2_text", "map_panels",
@@ -419,15 +419,32 @@ def summary_text(r: dict) -> str:
                      + " or ".join(sorted({f'{m["r"]:.4f}' for m in motions})) + " rolling inside one of twice that "
                      "radius about the common point of the passive axes"
                      + (", proved exactly for the horizontal family." if r["horizontal"] else "."))
-    lines.append(f"Near a self-motion a numerical solver sees finite sets of {', '.join(map(str, r['finite_counts']))} "
+    sizes = list(map(str, r["finite_counts"]))
+    sizes = ", ".join(sizes[:-1]) + " and " + sizes[-1] if len(sizes) > 1 else "".join(sizes)
+    lines.append(f"Near a self-motion a numerical solver sees finite sets of {sizes} "
                  "modes and no trace of the family" + (", while its tolerance-based test reports a self-motion close to it."
                                                        if r["flagged"] else "."))
     if r["print_applies"]:
-        lines.append("For the paper's design this confirms its three conditions and the Cardanic motion, shows that the "
-                     f"quadratic of Eq. (19) is ${sp.latex(r['eq19_constant'])}$ times the derived one, and settles the "
-                     "caption of Figure 2 under both readings of \"home\": the moving platforms are assembly modes at the "
-                     "home actuated values of §2.2, but the home pose of Figure 1 is an isolated mode the motion never reaches.")
+        lines.append(paper_closing(r))
     return " ".join(lines)
+
+
+def paper_closing(r: dict) -> str:
+    """The summary's sentence on the paper's claims, each part from this run's results ``r``: the three
+    self-motion conditions (``same_ideal``), the Cardanic motion (``motions``), Eq. (19)
+    (``eq19_constant``), and the two readings of "home" in Figure 2's caption (``n_families``: families
+    at the home actuated values; ``home_isolated``: Figure 1's pose one of the isolated modes)."""
+    conditions = "confirms its three conditions" if r["same_ideal"] else "does not confirm its three conditions"
+    motions = r["motions"]
+    cardanic = (" and the Cardanic motion" if motions and all(m["cardanic"] for m in motions) else
+                ", not the Cardanic motion of every real self-motion")
+    families = ("the moving platforms are assembly modes at the home actuated values of §2.2" if r["n_families"]
+                else "no moving platform is an assembly mode at the home actuated values of §2.2")
+    pose = (", but the home pose of Figure 1 is an isolated mode the motion never reaches" if r["home_isolated"]
+            else ", and the home pose of Figure 1 is not one of the isolated modes")
+    return (f"For the paper's design this {conditions}{cardanic}, shows that the quadratic of Eq. (19) is "
+            f"${sp.latex(r['eq19_constant'])}$ times the derived one, and settles the caption of Figure 2 under both "
+            f"readings of \"home\": {families}{pose}.")
 
 
 def exact_family_intro(branch: str) -> str:
