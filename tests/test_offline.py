@@ -9,9 +9,10 @@ from __future__ import annotations
 
 import re
 from pathlib import Path
+from html.parser import HTMLParser
 from urllib.parse import urlparse
 
-from bs4 import BeautifulSoup
+import pytest
 
 from ppps.book import HTML
 
@@ -39,37 +40,71 @@ def css_references(text: str) -> list[str]:
     return [m.group(2) or m.group(3) for m in CSS_URL.finditer(text) if (m.group(2) or m.group(3))]
 
 
-def external_resources(html_text: str) -> list[str]:
-    """External URLs a page would fetch: resource attributes, inline scripts and inline styles."""
-    soup = BeautifulSoup(html_text, "html.parser")
+class _Collector(HTMLParser):
+    """One pass of the standard library's HTML parser (the one BeautifulSoup's "html.parser" drives) over
+    a page, keeping what the checks read: each tag's attributes, and the text of scripts and styles."""
+
+    def __init__(self):
+        super().__init__(convert_charrefs=True)
+        self.tags, self.scripts, self.styles, self._open = [], [], [], None
+
+    def handle_starttag(self, tag, attrs):
+        attrs = {k: v or "" for k, v in attrs}
+        self.tags.append((tag, attrs))
+        self._open = (tag, [], attrs) if tag in ("script", "style") else None
+
+    def handle_startendtag(self, tag, attrs):
+        self.tags.append((tag, {k: v or "" for k, v in attrs}))
+
+    def handle_data(self, data):
+        if self._open:
+            self._open[1].append(data)
+
+    def handle_endtag(self, tag):
+        if self._open and tag == self._open[0]:
+            kind, parts, attrs = self._open
+            if kind == "style":
+                self.styles.append("".join(parts))
+            elif not attrs.get("src"):
+                self.scripts.append("".join(parts))
+            self._open = None
+
+
+def parse(html_text: str) -> _Collector:
+    collector = _Collector()
+    collector.feed(html_text)
+    collector.close()
+    return collector
+
+
+def external_resources(html_text) -> list[str]:
+    """External URLs a page would fetch: resource attributes, inline scripts and inline styles
+    (``html_text``: the page's text, or what :func:`parse` read from it)."""
+    page = html_text if isinstance(html_text, _Collector) else parse(html_text)
     found = []
-    for tag, attrs in RESOURCE_ATTRIBUTES.items():
-        for el in soup.find_all(tag):
-            if tag == "link" and NAVIGATION_RELS & set(el.get("rel") or []):
-                continue
-            for attr in attrs:
-                value = el.get(attr)
+    for tag, attrs in page.tags:
+        if tag in RESOURCE_ATTRIBUTES and not (tag == "link" and NAVIGATION_RELS & set(attrs.get("rel", "").split())):
+            for attr in RESOURCE_ATTRIBUTES[tag]:
+                value = attrs.get(attr)
                 if not value:
                     continue
                 urls = [part.strip().split(" ")[0] for part in value.split(",")] if "srcset" in attr else [value]
                 found += [f"<{tag} {attr}={u}>" for u in urls if is_external(u)]
-    for el in soup.find_all("script"):
-        if not el.get("src") and el.string:
-            found += [f"<script> body: {u}" for u in ANY_URL.findall(el.string)]
-    for el in soup.find_all("style"):
-        found += [f"<style> {u}" for u in css_references(el.string or "") if is_external(u)]
-    for el in soup.find_all(style=True):
-        found += [f"style attribute: {u}" for u in css_references(el["style"]) if is_external(u)]
+    for body in page.scripts:
+        found += [f"<script> body: {u}" for u in ANY_URL.findall(body)]
+    for body in page.styles:
+        found += [f"<style> {u}" for u in css_references(body) if is_external(u)]
+    for _, attrs in page.tags:
+        if attrs.get("style"):
+            found += [f"style attribute: {u}" for u in css_references(attrs["style"]) if is_external(u)]
     return found
 
 
-def local_stylesheets(page: Path, html_text: str) -> list[Path]:
-    soup = BeautifulSoup(html_text, "html.parser")
-    out = []
-    for el in soup.find_all("link", href=True):
-        if "stylesheet" in (el.get("rel") or []) and not is_external(el["href"]):
-            out.append((page.parent / urlparse(el["href"]).path).resolve())
-    return out
+def local_stylesheets(page: Path, html_text) -> list[Path]:
+    parsed = html_text if isinstance(html_text, _Collector) else parse(html_text)
+    return [(page.parent / urlparse(attrs["href"]).path).resolve() for tag, attrs in parsed.tags
+            if tag == "link" and attrs.get("href") and "stylesheet" in attrs.get("rel", "").split()
+            and not is_external(attrs["href"])]
 
 
 def _pages():
@@ -90,20 +125,29 @@ def test_scanner_finds_planted_external_resources():
     assert external_resources("<html><script src='_static/x.js'></script><a href='https://x.org'>x</a></html>") == []
 
 
-def test_no_page_references_an_external_script_style_or_font(built_book):
-    pages = _pages()
-    assert any(p.name == "index.html" for p in pages)
+@pytest.fixture(scope="module")
+def scanned(built_book):
+    """Every page parsed once: ``{page: (external resources, local stylesheets, MathJax script sources)}``."""
+    out = {}
+    for page in _pages():
+        parsed = parse(page.read_text(encoding="utf-8"))
+        mathjax = [a["src"] for t, a in parsed.tags if t == "script" and "mathjax" in a.get("src", "").lower()]
+        out[page] = (external_resources(parsed), local_stylesheets(page, parsed), mathjax)
+    return out
+
+
+def test_no_page_references_an_external_script_style_or_font(scanned):
+    assert any(p.name == "index.html" for p in scanned)
     bad = {}
-    for page in pages:
-        found = external_resources(page.read_text(encoding="utf-8"))
+    for page, (found, _, _) in scanned.items():
         if found:
             bad[str(page.relative_to(HTML))] = found
     assert bad == {}
 
 
-def test_stylesheets_load_no_external_font_or_import(built_book):
+def test_stylesheets_load_no_external_font_or_import(scanned):
     seen, bad = set(), {}
-    todo = [css for page in _pages() for css in local_stylesheets(page, page.read_text(encoding="utf-8"))]
+    todo = [css for _, sheets, _ in scanned.values() for css in sheets]
     while todo:
         css = todo.pop()
         if css in seen:
@@ -120,11 +164,10 @@ def test_stylesheets_load_no_external_font_or_import(built_book):
     assert bad == {}
 
 
-def test_mathjax_is_served_from_the_book(built_book):
-    chapters = [p for p in _pages() if re.match(r"\d\d-", p.name)]
+def test_mathjax_is_served_from_the_book(scanned):
+    chapters = [p for p in scanned if re.match(r"\d\d-", p.name)]
     assert chapters
     for page in chapters:
-        soup = BeautifulSoup(page.read_text(encoding="utf-8"), "html.parser")
-        srcs = [s["src"] for s in soup.find_all("script", src=True) if "mathjax" in s["src"].lower()]
+        srcs = scanned[page][2]
         assert srcs and all(not is_external(s) for s in srcs), page.name
         assert all((page.parent / urlparse(s).path).is_file() for s in srcs), page.name
