@@ -55,6 +55,13 @@ def _poll(page, probe, done, limit_s=LIMIT_S):
 _PLOTTED = "(id) => JSON.stringify(document.getElementById(id).data.map(t => [t.x, t.y, t.z]))"
 
 
+#: Move a view at once to a frame (``[id, frame name]``); "moved" when plotly applied it, else the reason it gave.
+_MOVE = ("([id, f]) => Plotly.animate(id, [f], {mode: 'immediate', frame: {duration: 0, redraw: true}, "
+         "transition: {duration: 0}}).then(() => 'moved', e => 'rejected: ' + e)")
+#: The frames a move goes to, in turn: two, so that a view found already at one still moves.
+_TARGETS = ("f6", "f12")
+
+
 def _drawn(colours) -> bool:
     return colours[0] >= DRAWN[0] and colours[1] >= DRAWN[1]
 
@@ -77,19 +84,23 @@ def drawn(browser, server, built_book):  # noqa: F811
                           "colours": colours, "svg": view.locator(".main-svg").count(), "element": view})
         scripts = page.evaluate("() => [...document.scripts].map(s => s.getAttribute('src')).filter(s => s)")
         problems = list(v.problems)  # on loading and drawing (plotly reports an interrupted animation as an error)
-        moved = None
+        moved, tries = None, []
         robot = [w for w in views if w["name"].endswith("-robot")]
         if robot:
             view_id = f"ppps-view-{robot[0]['name']}"
             before = page.evaluate(_PLOTTED, view_id)
-            # moved along its frames: Plotly.animate's promise resolves once the frame is applied; then the
-            # plotted robot (the traces' coordinates) must be another than before, polled up to the limit
-            page.evaluate("(id) => Plotly.animate(id, ['f6'], {mode: 'immediate', frame: {duration: 0, redraw: true},"
-                          " transition: {duration: 0}})", view_id)
-            moved = _poll(page, lambda: page.evaluate(_PLOTTED, view_id) != before, bool)
+            # moved along its frames: Plotly.animate's promise resolves once the frame is applied, or rejects
+            # when plotly interrupts it (e.g. by its own redraw of a view still settling on a busy machine);
+            # so the move is asked for again at each poll, to one of two frames in turn, until the plotted
+            # robot (the traces' coordinates) is another than before, up to the limit
+
+            def move():
+                tries.append(page.evaluate(_MOVE, [view_id, _TARGETS[len(tries) % len(_TARGETS)]]))
+                return page.evaluate(_PLOTTED, view_id) != before
+            moved = _poll(page, move, bool)
         for w in views:
             w.pop("element")
-        out[name] = {"views": views, "scripts": scripts, "moved": moved, "problems": problems,
+        out[name] = {"views": views, "scripts": scripts, "moved": moved, "move_tries": tries, "problems": problems,
                      "html": (HTML / name).read_text(encoding="utf-8")}
         v.close()
     return out
@@ -133,4 +144,5 @@ def test_pages_without_views_do_not_load_plotly():
 
 def test_the_robot_moves_with_the_slider(drawn):
     moved = [i["moved"] for i in drawn.values() if i["moved"] is not None]
-    assert moved and all(moved), "the robot view did not change when moved along its frames"
+    tries = {p: (len(i["move_tries"]), sorted(set(i["move_tries"]))) for p, i in drawn.items() if i["moved"] is False}
+    assert moved and all(moved), f"the robot view did not change when moved along its frames (tries, answers): {tries}"
