@@ -254,7 +254,8 @@ def _singular_elimination_script(lifted, extras, relations, eliminated, kept, ov
     With one algebraic constant (a design's generator gamma_N and its minimal polynomial, the usual
     case) Singular computes over the number field itself, the constant a parameter with ``minpoly``:
     the reduced basis of the same ideal, its coefficients reduced modulo the minimal polynomial, as
-    with the constant a variable smallest in lex order, and often a hundred times faster.  With several
+    with the constant a variable smallest in lex order (tested), and 15 times faster at legs 0, 100,
+    -130 degrees (field of degree 6).  With several
     constants, or without ``over_field``, each is a variable with its relation.
     """
     product = "*".join(map(str, eliminated))

@@ -383,11 +383,12 @@ def _agrees_at_orientations(design: Design, product) -> bool:
     """Whether det A of ``design`` equals ``product`` (a polynomial in q over the design's field, in the
     generator's form) at :data:`GUARD_ORIENTATIONS` rational quaternions, exactly.
 
-    Both sides are homogeneous of degree six in q, so no unit norm is needed.  Two different such
-    polynomials agree at a random point whose coordinates are drawn from over a hundred values with
-    probability at most 6/100 (Schwartz-Zippel), at three independent points at most 2.2 x 10^-4: a guard, cheap at
-    any layout (a 6 x 6 determinant of field numbers, not of polynomials); :func:`det_A_factorization`
-    makes the exact comparison of the whole polynomials.
+    Both sides are homogeneous of degree six in q, so no unit norm is needed.  The orientations are
+    drawn once, from :data:`GUARD_SEED`, so this is a guard against a slip in specializing the general
+    result, not a proof: a different sextic that vanishes at all three would pass it.  It is cheap at
+    any layout (a 6 x 6 determinant of field numbers, not of polynomials).  The general factorization
+    itself is proved symbolically (:func:`general_parallel_singularity`), and
+    :func:`det_A_factorization` compares the whole polynomials exactly.
 
     Examples
     --------
