@@ -203,15 +203,20 @@ def dkm_degree(design: Design) -> int:
 
 
 @functools.lru_cache(maxsize=None)
-def _dkm_poly(design):
-    K = design.field
+def _dkm_coefficients_in_generator(design) -> tuple:
+    """The DKM polynomial's coefficients in rho_1x, highest first, in the generator's form (reduced)."""
     r2, gens = _dkm_resultant(design)
     k1 = gens.index(S.rho1x)
     parts = {}
     for monom, c in r2.terms():
         parts.setdefault(monom[k1], []).append(c * sp.Mul(*(v**m for v, m in zip(gens, monom) if v != S.rho1x)))
-    degree = max(parts)
-    coeffs = [K.from_generator(sp.Add(*parts.get(k, []))) for k in range(degree, -1, -1)]
+    return tuple(sp.Add(*parts.get(k, [])) for k in range(max(parts), -1, -1))
+
+
+@functools.lru_cache(maxsize=None)
+def _dkm_poly(design):
+    K = design.field
+    coeffs = [K.from_generator(c) for c in _dkm_coefficients_in_generator(design)]
     return sp.Poly.from_list(coeffs, S.rho1x, domain=sp.EX)
 
 

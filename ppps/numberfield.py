@@ -290,14 +290,49 @@ class DesignField:
         return images
 
     def reduce(self, expr) -> sp.Expr:
-        """``expr`` with the generator reduced modulo its minimal polynomial (expanded)."""
+        """``expr`` with the generator reduced modulo its minimal polynomial (expanded).
+
+        Each term of the expansion is split as ``c * gamma**k``; a power ``k`` at or above the degree
+        is replaced by its remainder modulo the minimal polynomial (:meth:`_power`).  A term in which
+        the generator does not appear as such a power is left to the polynomial division of the
+        whole expression.
+
+        Examples
+        --------
+        >>> from sympy import symbols
+        >>> K, x = _field(36), symbols("x")
+        >>> g = K.generator
+        >>> K.reduce(x * K.minimal_polynomial + g)
+        gamma36
+        """
         expr = sp.expand(expr)
         g = self.generator
         if not expr.has(g) or self.degree == 1:
             return expr.subs(g, self.value) if self.degree == 1 else expr
+        terms, high = [], False
+        for term in sp.Add.make_args(expr):
+            c, k = term.as_coeff_exponent(g)
+            if not (k.is_Integer and k >= 0) or c.has(g):
+                return self._reduce_by_division(expr)
+            high = high or k >= self.degree
+            terms.append((c, int(k)))
+        if not high:
+            return expr
+        return sp.expand(sp.Add(*(c * (g**k if k < self.degree else self._power(k)) for c, k in terms)))
+
+    def _reduce_by_division(self, expr) -> sp.Expr:
+        g = self.generator
         others = sorted(expr.free_symbols - {g}, key=str)
         p = sp.Poly(expr, g, *others)
         return sp.expand(p.rem(sp.Poly(self.minimal_polynomial, g, *others)).as_expr())
+
+    def _power(self, k: int) -> sp.Expr:
+        """gamma**k reduced modulo the minimal polynomial (a polynomial in gamma of lower degree)."""
+        powers = self.__dict__.setdefault("_powers", {})
+        if k not in powers:
+            g = self.generator
+            powers[k] = sp.Poly(g**k, g).rem(self._poly).as_expr()
+        return powers[k]
 
     def to_generator(self, expr) -> sp.Expr:
         """``expr`` with its square roots sqrt(2), sqrt(3), sqrt(6) replaced by polynomials in the generator."""

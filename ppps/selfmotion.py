@@ -24,7 +24,7 @@ import sympy as sp
 
 from . import symbols as S
 from .design import Design, require_design
-from .dkm import ACTUATED_NAMES, direct_kinematics, dkm_polynomial, dkm_polynomial_coefficients, same_pose
+from .dkm import ACTUATED_NAMES, _dkm_coefficients_in_generator, direct_kinematics, dkm_polynomial, dkm_polynomial_coefficients, same_pose
 from .numberfield import time_budget
 
 __all__ = ["self_motion_conditions", "self_motion_union", "SelfMotionComponent", "planar_invariants", "PlanarInvariants",
@@ -952,8 +952,8 @@ def restricted_polynomial(design: Design, equations) -> list:
     K = design.field
     sol = _solve_linear([K.to_generator(e) for e in equations], design)
     out = []
-    for c in dkm_polynomial(design).all_coeffs():
-        e = sp.expand(K.to_generator(c).subs(sol))
+    for c in _dkm_coefficients_in_generator(design):
+        e = sp.expand(c.xreplace(sol))  # sol: each unknown in terms of the others only
         re, im = e.as_independent(sp.I, as_Add=True) if e.has(sp.I) else (e, 0)
         out.append(K.reduce(re) + (sp.I * K.reduce(sp.expand(im / sp.I)) if im != 0 else 0))
     return out
@@ -1007,8 +1007,10 @@ def equal_height_polynomial(design: Design) -> dict:
     """
     K = design.field
     P = dkm_polynomial(design)
-    at_zero = sp.expand(P.as_expr().subs(dict.fromkeys(_HEIGHTS, 0)))
-    at_h = sp.expand(P.as_expr().subs(dict.fromkeys(_HEIGHTS, h)))
+    # the expression from the coefficients (Poly.as_expr over EX tests every coefficient for zero)
+    expr = sp.Add(*(c * S.rho1x**k for k, c in enumerate(reversed(P.all_coeffs()))))
+    at_zero = sp.expand(expr.xreplace(dict.fromkeys(_HEIGHTS, sp.Integer(0))))
+    at_h = sp.expand(expr.xreplace(dict.fromkeys(_HEIGHTS, h)))
     poly = sp.Poly(at_zero, S.rho1x)
     common = sp.Integer(0)
     for c in (K.to_generator(c) for c in poly.all_coeffs()):
@@ -1019,7 +1021,7 @@ def equal_height_polynomial(design: Design) -> dict:
     return {"polynomial": at_zero, "poly": poly, "height_free": K.reduce(K.to_generator(at_h - at_zero)) == 0,
             "common_factor": common, "concurrency": d,
             "vanishes_on_concurrency": all(c == 0 for c in restricted_polynomial(design, [d, *_HEIGHTS])),
-            "leading_at_common_height": K.reduce(K.to_generator(sp.expand(P.all_coeffs()[0].subs(
+            "leading_at_common_height": K.reduce(K.to_generator(sp.expand(P.all_coeffs()[0].xreplace(
                 dict.fromkeys(_HEIGHTS, h)))))}
 
 

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
+from sympy.polys.matrices import DomainMatrix
 
 from . import symbols as S
 from .algebra import proportionality, reduce_unit_norm, unit_norm
@@ -129,13 +130,24 @@ def _jacobians(design: Design):
 
 
 @functools.lru_cache(maxsize=None)
-def _det_A(design: Design) -> sp.Expr:
-    """det A, exact, in the reader's form of the design's field."""
+def _det_A_in_generator(design: Design) -> sp.Expr:
+    """det A, exact, in the generator's form of the design's field (expanded, reduced).
+
+    The determinant is taken over the polynomial ring Q[q, gamma_N] (SymPy's ``DomainMatrix``,
+    fraction-free), then reduced modulo the minimal polynomial of gamma_N: the same polynomial as
+    Berkowitz's expansion of the expression matrix, without its expression trees.
+    """
     K = design.field
     A, _ = _jacobians(design)
-    with time_budget(design, "det A (Berkowitz)"):
-        det = K.reduce(A.applyfunc(K.to_generator).det(method="berkowitz"))
-    return K.from_generator(det)
+    with time_budget(design, "det A"):
+        M = DomainMatrix.from_Matrix(A.applyfunc(K.to_generator))
+        return K.reduce(M.domain.to_sympy(M.det()))
+
+
+@functools.lru_cache(maxsize=None)
+def _det_A(design: Design) -> sp.Expr:
+    """det A, exact, in the reader's form of the design's field."""
+    return design.field.from_generator(_det_A_in_generator(design))
 
 
 # ---------------------------------------------------------------------------
@@ -355,10 +367,9 @@ def _parallel_singularity(design: Design):
     sqrt3 = K.to_generator(sp.sqrt(3))
     layout = K.reduce(sp.expand(G.layout_factor.xreplace({sp.sqrt(3): sqrt3}).xreplace(values)))
     constant = K.to_generator(G.constant.xreplace(values))
-    # the specialized general result must be this design's det A: compared exactly at a few orientations
-    # (the whole polynomial is compared by det_A_factorization, which chapter 3 shows)
+    # the specialized general result must be this design's det A, the whole polynomial, exactly
     product = constant * (unit_norm() + 1) * sp.Mul(*G.common) * layout
-    if not _agrees_at_orientations(design, product):  # pragma: no cover - guards the general result
+    if not _is_det_A(design, product):  # pragma: no cover - guards the general result
         raise RuntimeError(f"design {design.name!r}: det A differs from the specialized general factorization")
     factors = [(f, 1) for f in G.common]
     if layout == 0:
@@ -375,39 +386,18 @@ def _parallel_singularity(design: Design):
     return _tidy_constant(constant), factors
 
 
-#: how many orientations :func:`_agrees_at_orientations` compares at, and the seed that draws them
-GUARD_ORIENTATIONS, GUARD_SEED = 3, 2018
-
-
-def _agrees_at_orientations(design: Design, product) -> bool:
-    """Whether det A of ``design`` equals ``product`` (a polynomial in q over the design's field, in the
-    generator's form) at :data:`GUARD_ORIENTATIONS` rational quaternions, exactly.
-
-    Both sides are homogeneous of degree six in q, so no unit norm is needed.  The orientations are
-    drawn once, from :data:`GUARD_SEED`, so this is a guard against a slip in specializing the general
-    result, not a proof: a different sextic that vanishes at all three would pass it.  It is cheap at
-    any layout (a 6 x 6 determinant of field numbers, not of polynomials).  The general factorization
-    itself is proved symbolically (:func:`general_parallel_singularity`), and
-    :func:`det_A_factorization` compares the whole polynomials exactly.
+def _is_det_A(design: Design, product) -> bool:
+    """Whether ``product`` (a polynomial in q over the design's field, in the generator's form) is det A
+    of ``design``: the difference, reduced in the field, is the zero polynomial.
 
     Examples
     --------
     >>> from ppps import paper_design
-    >>> K = paper_design().field
-    >>> _agrees_at_orientations(paper_design(), K.to_generator(_det_A(paper_design())))
-    True
+    >>> det = _det_A_in_generator(paper_design())
+    >>> _is_det_A(paper_design(), det), _is_det_A(paper_design(), 2 * det)
+    (True, False)
     """
-    import random
-
-    K = design.field
-    A = _jacobians(design)[0].applyfunc(K.to_generator)
-    rng = random.Random(GUARD_SEED)
-    for _ in range(GUARD_ORIENTATIONS):
-        point = {v: sp.Rational(rng.randint(-50, 50), rng.randint(1, 50)) for v in S.quaternion}
-        det = K.reduce(sp.expand(A.xreplace(point).det(method="berkowitz")))
-        if K.reduce(sp.expand(det - product.xreplace(point))) != 0:
-            return False
-    return True
+    return design.field.reduce(sp.expand(_det_A_in_generator(design) - product)) == 0
 
 
 def _tidy_constant(c):
@@ -1654,7 +1644,7 @@ class DetAFactorization:
     Attributes
     ----------
     det_A : sympy.Expr
-        det A of :func:`jacobians` (Berkowitz, reduced in the design's field).
+        det A of :func:`jacobians` (the determinant over the polynomial ring, reduced in the design's field).
     constant, factors
         :func:`parallel_singularity`: the constant and the ``(factor, multiplicity)`` pairs.
     dropped_power : int
@@ -1684,7 +1674,7 @@ def det_A_factorization(design: Design) -> DetAFactorization:
     (True, 1, [1, 1, 2])
     """
     K = design.field
-    det_gen = K.reduce(K.to_generator(_det_A(design)))
+    det_gen = _det_A_in_generator(design)
     c, factors = parallel_singularity(design)
     product = sp.Mul(*(f**m for f, m in factors))
     dropped = (6 - sp.Poly(product, *S.quaternion).total_degree()) // 2

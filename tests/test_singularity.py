@@ -231,11 +231,27 @@ def test_paper_uncontrolled_motions():
 
 @pytest.mark.parametrize("angles", [(0, 120, -120), (0, 75, 150)])
 def test_the_guard_of_the_factorization_tells_det_A_from_another_sextic(angles):
-    """The exact comparison at a few orientations accepts det A itself and rejects a changed sextic."""
+    """The exact comparison accepts det A itself (in either form) and rejects a changed sextic."""
     design = ppps.Design(angles)
     K = design.field
     det = K.to_generator(sg._det_A(design))
     q1 = S.quaternion[0]
-    assert sg._agrees_at_orientations(design, det)
-    assert not sg._agrees_at_orientations(design, 2 * det)
-    assert not sg._agrees_at_orientations(design, det + q1**4 * (q1**2 + S.quaternion[1]**2))
+    assert sg._is_det_A(design, det)
+    assert not sg._is_det_A(design, 2 * det)
+    assert not sg._is_det_A(design, det + q1**4 * (q1**2 + S.quaternion[1]**2))
+
+
+@pytest.mark.parametrize("angles", [(0, 120, -120), (0, 100, -130), (0, 90, 180)])
+def test_det_A_over_the_polynomial_ring_is_berkowitz_expansion(angles):
+    """det A from the polynomial ring is the expression matrix's Berkowitz determinant, reduced in the
+    field, and agrees with it numerically at a random orientation."""
+    design = ppps.Design(angles)
+    K = design.field
+    A = sg.jacobians(design)[0].applyfunc(K.to_generator)
+    berkowitz = K.reduce(A.det(method="berkowitz"))
+    assert K.reduce(sg._det_A_in_generator(design) - berkowitz) == 0
+    rng = np.random.default_rng(7)
+    q = dict(zip(S.quaternion, rng.normal(size=4)))
+    numeric = float(K.numeric(sg._det_A(design).xreplace(q)))
+    direct = float(np.linalg.det(np.array(K.numeric(sg.jacobians(design)[0].xreplace(q)).evalf(), dtype=float)))
+    assert abs(numeric - direct) < 1e-9 * max(1, abs(direct)), (numeric, direct)
