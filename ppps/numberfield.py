@@ -293,7 +293,7 @@ class DesignField:
         """``expr`` with the generator reduced modulo its minimal polynomial (expanded).
 
         Each term of the expansion is split as ``c * gamma**k``; a power ``k`` at or above the degree
-        is replaced by its remainder modulo the minimal polynomial (:meth:`_power`).  A term in which
+        is replaced by its remainder modulo the minimal polynomial (computed once per power).  A term in which
         the generator does not appear as such a power is left to the polynomial division of the
         whole expression.
 
