@@ -141,9 +141,9 @@ _OVERFLOWING = """() => {
 _MATH_SOURCES = "() => document.querySelectorAll('.math, .MathJax_Preview, span.math, div.math').length"
 
 
-#: A screenshot's height at most: JPEG's limit is 65 535 px, and no one looks at more of one image (the
-#: API page is over 250 000 px tall; its screenshot shows the top quarter).
-SHOT_HEIGHT = 65_000
+#: A screenshot's height at most: every chapter whole (the tallest is under 28 000 px at 1280 px), the
+#: generated index and the API page (over 250 000 px) from their top.
+SHOT_HEIGHT = 30_000
 
 
 def _screenshot(page, stem: str) -> Path:
