@@ -277,9 +277,10 @@ def self_motion_pieces(design: Design, component: int = 0, with_unit_norm: bool 
     par, mp = elimination_parameter(design, elim)
     if sp.Symbol("X") in elim.gens:
         return None
-    if par is None:
-        return components(elim.exprs, KEPT)
-    return components_over_field(elim.exprs, KEPT, par, mp)
+    with time_budget(design, "split of the zero set into irreducible pieces", STEP_SECONDS):
+        if par is None:
+            return components(elim.exprs, KEPT)
+        return components_over_field(elim.exprs, KEPT, par, mp)
 
 
 def substituted_system(design: Design, component: int = 0, with_unit_norm: bool = True) -> tuple:
@@ -590,6 +591,22 @@ def elimination_is_reduced(design: Design, elim: TimedBasis, relations) -> bool:
         return ({e for e in full.exprs if e.free_symbols & set(KEPT)}
                 == {e for e in elim.exprs if e.free_symbols & set(KEPT)})
     return basis_properties(list(elim.exprs) + list(relations), elim.gens, redundancy=False)["is_reduced"]
+
+
+def basis_checks(design: Design, component: int, elim: TimedBasis, relations) -> dict:
+    """The checks of an elimination basis, within one CPU budget: ``reduced``
+    (:func:`elimination_is_reduced`), ``member`` and ``engine`` (:func:`elimination_members`).
+
+    Raises
+    ------
+    ppps.numberfield.ComputationLimitError
+        When the two checks together use more than :data:`ppps.numberfield.STEP_SECONDS` of CPU time
+        (Singular's normal forms over a field of degree 12 can).
+    """
+    with time_budget(design, "checks of the elimination basis (reduced, in the ideal)", STEP_SECONDS):
+        reduced = elimination_is_reduced(design, elim, relations)
+        member, engine = elimination_members(design, component, elim)
+    return {"reduced": reduced, "member": member, "engine": engine}
 
 
 def elimination_members(design: Design, component: int, elim: TimedBasis) -> tuple:

@@ -2,7 +2,9 @@
 
 The designs: the U-shaped layout (0, 90, -90), a layout whose angles are not multiples of
 15 degrees (0, 100, -130), the Delta rotated by 15 degrees (15, 135, -105) and a T-like layout
-(0, 90, 180) with edge 1.5.  Each run must finish; its own checks are the notebook's asserts.
+(0, 90, 180) with edge 1.5.  Chapter 4 also runs at legs 0, 95, -125 degrees (:data:`HARD`, a field of
+degree 12), where steps can use up their CPU budgets.  Each run must finish; its own checks are the
+notebook's asserts.
 The notebooks are executed two at a time, each in its own process, into a temporary folder; the
 results that hold for every layout are read from the driver's folder of shared results
 (:mod:`ppps.memo`), as the book's own runs read them.
@@ -34,6 +36,12 @@ DESIGNS = {
     "t-like-edge15": {"leg_angles_deg": [0, 90, 180], "edge": 1.5},
 }
 
+#: A layout whose field has the largest degree the exact routines take (12: legs 0, 95, -125 degrees),
+#: for the self-motion chapter only: its Singular steps can use up their CPU budgets, and the chapter
+#: must then complete with what it has (each such step recorded as not computed within the budget).
+HARD = {"degree-12": {"leg_angles_deg": [0, 95, -125]}}
+HARD_CHAPTER = "04-self-motion-orientations"
+
 #: The sampling sizes of these runs, the smallest each chapter accepts or close to it (see
 #: ppps.book.params.PARAMETERS); a chapter takes those of its template's parameters cell.
 SAMPLING = {"n_random": 6, "map_resolution": 40, "n_postures": 2, "animation_frames": 3, "resolution": 16}
@@ -46,7 +54,7 @@ def run_parameters(template: Path, design: str) -> dict:
     nb = nbformat.read(template, as_version=4)
     cell = next(c for c in nb.cells if "parameters" in c.metadata.get("tags", []))
     names = {line.split("=", 1)[0].strip() for line in cell.source.splitlines() if "=" in line}
-    return dict(DESIGNS[design], design_name=design, **{k: v for k, v in SAMPLING.items() if k in names})
+    return dict({**DESIGNS, **HARD}[design], design_name=design, **{k: v for k, v in SAMPLING.items() if k in names})
 
 
 #: papermill through its Python API, with the driver's IPC kernels (no port race between the two at a time)
@@ -64,7 +72,7 @@ def _command(template: Path, out: Path, params: dict) -> list:
 def executed(tmp_path_factory):
     """Run all chapter x design combinations, two processes at a time; map (chapter, design) -> result."""
     out_dir = tmp_path_factory.mktemp("designs")
-    jobs = [(c, d) for d in DESIGNS for c in CHAPTERS]
+    jobs = [(HARD_CHAPTER, d) for d in HARD] + [(c, d) for d in DESIGNS for c in CHAPTERS]
     results, running = {}, []
     # the layout-independent results (the general det A, the layout theorems, ...) from the folder the
     # driver keeps them in: keyed by the mathematics' sources, the same result whichever run computes it
@@ -94,3 +102,10 @@ def executed(tmp_path_factory):
 def test_chapter_runs_for_design(executed, chapter, design):
     code, output, seconds = executed[(chapter, design)]
     assert code == 0, f"{chapter} for {design} ({DESIGNS[design]}) failed after {seconds:.0f} s:\n{output}"
+
+
+@pytest.mark.parametrize("design", list(HARD))
+def test_the_self_motion_chapter_completes_at_the_hardest_layout(executed, design):
+    """Chapter 4 at a field of degree 12 finishes; a step past its CPU budget is recorded, not fatal."""
+    code, output, seconds = executed[(HARD_CHAPTER, design)]
+    assert code == 0, f"{HARD_CHAPTER} for {design} ({HARD[design]}) failed after {seconds:.0f} s:\n{output}"

@@ -334,10 +334,14 @@ def split_budget_sentence(degree: int) -> Markdown:
                     "numerically instead: the self-motion curves below, sampled from the direct kinematics, lie on it.")
 
 
-def pieces_shown(infos, elim=None, degree: int = 0) -> list:
+def pieces_shown(infos, elim=None, degree: int = 0, unfinished=None) -> list:
     """The pieces of one zero set: a numbered table (kind, real points, the self-motion each carries),
     then their equations.  ``infos`` is :func:`ppps.orientations.piece_information`; when it is None,
-    nothing for a missing elimination ``elim``, else why the basis was not split (:func:`split_budget_sentence`)."""
+    nothing for a missing elimination ``elim``, else why the basis was not split (:func:`split_budget_sentence`).
+    ``unfinished`` (the sentence of :func:`ppps.book.record.within_budget`) is shown alone: the split
+    used up its budget."""
+    if unfinished is not None:
+        return [unfinished]
     if infos is None:
         return [] if elim is None else [split_budget_sentence(degree)]
     rows = []
