@@ -949,6 +949,7 @@ def restricted_polynomial(design: Design, equations) -> list:
     """The DKM polynomial's coefficients on the set cut out by ``equations`` (linear in the actuated
     joints, coefficients in the design's field), reduced in the field: all zero exactly when the
     polynomial vanishes identically there."""
+    require_design(design)
     K = design.field
     sol = _solve_linear([K.to_generator(e) for e in equations], design)
     out = []
