@@ -70,7 +70,7 @@ sphinx:
       figure: "Figure %s"
       table: "Table %s"
     math_numfig: true
-    bibtex_reference_style: author_year
+    bibtex_reference_style: ppps   # ppps.book.sphinx_bibstyle: author-year, 'Caro et al.' for an author list ending in 'and others'
     bibtex_default_style: ppps   # ppps.book.sphinx_bibstyle: plain, with titles as written and 'et al.'
     nb_output_stderr: remove-warn
     nb_render_markdown_format: myst

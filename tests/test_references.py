@@ -114,3 +114,42 @@ def test_an_entry_without_its_venue_says_so():
         complete = ("journal" in f and "volume" in f) or "doi" in f or "eprint" in f or "url" in f
         if not complete:
             assert "could not be checked" in f.get("note", ""), key
+
+
+def _rendered_entries() -> list[str]:
+    """The text of each entry of the built list of references, in the order printed."""
+    soup = BeautifulSoup((HTML / "references.html").read_text(encoding="utf-8"), "html.parser")
+    return [" ".join(div.get_text(" ").split()) for div in soup.find_all(attrs={"role": "doc-biblioentry"})]
+
+
+def _plain(text: str) -> str:
+    return " ".join(re.sub(r"[{}]", "", text).split())
+
+
+def test_the_list_of_references_is_in_the_order_of_the_authors_names(built_book):
+    """Sorted by the first author's name as printed: an organisation in braces ("The Singular team") takes
+    its place in the alphabet, not after every person (ppps.book.sphinx_bibstyle.Sorting)."""
+    from ppps.book.sphinx_bibstyle import Sorting
+
+    rendered = _rendered_entries()
+    entries = _entries()
+    assert len(rendered) == len(entries), (len(rendered), len(entries))
+    position = {}
+    for key, entry in entries.items():
+        title = _plain(entry.fields["title"])[:40]
+        where = [i for i, text in enumerate(rendered) if title in text]
+        assert len(where) == 1, (key, title, where)
+        position[key] = where[0]
+    expected = sorted(entries, key=lambda k: Sorting().sorting_key(entries[k]))
+    assert sorted(entries, key=position.get) == expected, [rendered[position[k]][:40] for k in expected]
+
+
+def test_no_citation_in_the_text_says_and_others(built_book):
+    """A work whose co-authors could not be checked is cited as "Caro et al., 2012", not "Caro and others"."""
+    bad = {}
+    for page in HTML.glob("**/*.html"):
+        soup = BeautifulSoup(page.read_text(encoding="utf-8"), "html.parser")
+        labels = [a.get_text(" ") for a in soup.find_all("a", href=re.compile(r"(^|/)references\.html#"))]
+        if any("and others" in label for label in labels):
+            bad[page.name] = [label for label in labels if "and others" in label]
+    assert not bad, bad
