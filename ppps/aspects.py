@@ -1164,8 +1164,9 @@ def aspect_findings(designs) -> list:
         count_statement = (
             "For every layout with horizontal passive axes the non-singular orientations form exactly "
             f"{_NUMBER_WORDS.get(counts[0], str(counts[0]))} aspects, one for each sign pattern of $R_{{33}}$ and "
-            f"$\\det\\mathbf{{A}}$, and each of them is connected; the identities behind the proof were checked "
-            f"exactly for {names}.")
+            f"$\\det\\mathbf{{A}}$, and each of them is connected. The argument rests on the factorization of "
+            "$\\det\\mathbf{A}$, proved for the general layout; its identities were also checked exactly in the "
+            f"number field of {names}.")
     else:  # pragma: no cover - the count is four for every layout
         count_statement = "The numbers of aspects differ: " + "; ".join(
             f"{_design_phrase(r.design)} has {r.count}" for r in results) + "."
@@ -1182,8 +1183,7 @@ def aspect_findings(designs) -> list:
         checks.append(f"{_design_phrase(r.design)}, exactly: " + "; ".join(exact))
     out = [Finding(
         id="aspects-count", statement=count_statement,
-        scope="every layout with horizontal passive axes (three distinct leg directions, any edge); exact checks for "
-              + names,
+        scope="every layout with horizontal passive axes (three distinct leg directions, any edge)",
         standing="proved", method=results[0].method, function="ppps.aspects.aspects", checks=tuple(checks))]
     sharing_checks = tuple(
         f"{_design_phrase(r.design)}: {r.sharing['actuations']} random actuations (seed {r.sharing['seed']}), "
@@ -1196,7 +1196,7 @@ def aspect_findings(designs) -> list:
                    "the modes with one sign of $R_{33}$ are the two roots of one equation "
                    "$a\\cos\\varphi + b\\sin\\varphi = d$ in the turn $\\varphi$ about the vertical, and "
                    "$\\det\\mathbf{A}$ is a multiple of the derivative of its left side."),
-        scope="every layout with horizontal passive axes; sampled checks for " + names,
+        scope="every layout with horizontal passive axes (three distinct leg directions, any edge)",
         standing="proved",
         method=(r"$L = \tfrac{2\sqrt3}{e}\,\operatorname{Im}(K_1\bar\mu + K_2\bar\eta)$ for a symbolic layout "
                 r"($e$ the edge, $\mu$, $\eta$, $K_1$, $K_2$ as in the count of the aspects), exactly: it is, up to a "

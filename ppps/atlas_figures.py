@@ -59,7 +59,7 @@ def layout_map_figure(the_map: dict, marks: dict, symmetry: dict | None = None):
         corners = np.array(symmetry["vertices"] + (symmetry["vertices"][0],), dtype=float)
         ax.plot(corners[:, 0], corners[:, 1], color="k", lw=1.6, ls="--")
     bar = fig.colorbar(mesh, ax=ax, shrink=0.85)
-    bar.set_label(r"tilt $R_{33}$ of the real self-motions")
+    bar.set_label(r"$R_{33} = \cos\beta$ of the real self-motions")
     key = _numbered_marks(ax, {label: layout_coordinates(angles) for label, angles in marks.items()})
     fig.text(0.02, 0.01, "\n".join(key), fontsize=10, va="bottom", ha="left")
     ax.set_xlabel(r"$\theta_2$ (degrees), leg 1 at $0$")

@@ -63,6 +63,7 @@ import numpy as np
 import sympy as sp
 
 from . import symbols as S
+from .typeset import signed
 from .design import Design, _exact, paper_design, require_design
 from .findings import Finding
 from .geometry import frame_matrix, platform_points, rotation_matrix, vertices_in_frames
@@ -354,9 +355,9 @@ def _degrees(v) -> str:
     """An exact number for a reader: an integer, a fraction or a short decimal."""
     v = sp.nsimplify(v)
     if v.is_Integer:
-        return str(int(v))
+        return signed(int(v))
     f = float(v)
-    return f"{f:.6g}" if sp.Rational(str(round(f, 6))) == v else str(v)
+    return signed(f"{f:.6g}" if sp.Rational(str(round(f, 6))) == v else str(v))
 
 
 def _and(items) -> str:
@@ -428,7 +429,7 @@ def canonical_design(design: Design) -> tuple:
     ((0, 60, 120), 'reverse the passive axis of leg 3, swap legs 2 and 3')
     >>> c, m = canonical_design(Design(leg_angles_deg=(15, 135, -105), edge=2))
     >>> c.leg_angles_deg, c.edge, m.describe()
-    ((0, 60, 120), 1, 'turn the base by -15°, reverse the passive axis of leg 3, swap legs 2 and 3, scale by 0.5')
+    ((0, 60, 120), 1, 'turn the base by −15°, reverse the passive axis of leg 3, swap legs 2 and 3, scale by 0.5')
     """
     require_design(design)
     canon = Design(leg_angles_deg=_canonical_angles(axis_gaps(design)), edge=1)

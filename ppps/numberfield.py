@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import contextlib
 import functools
+import os
 import resource
 import signal
 import threading
@@ -48,12 +49,29 @@ import threading
 import sympy as sp
 
 __all__ = ["DesignField", "design_field", "ComputationLimitError", "time_budget", "MAX_DEGREE",
-           "STEP_SECONDS", "algebraic_tower", "cpu_seconds", "remaining_cpu_seconds", "charge_engine", "remembers_limits"]
+           "STEP_SECONDS", "STEP_SECONDS_VARIABLE", "algebraic_tower", "cpu_seconds", "remaining_cpu_seconds", "charge_engine", "remembers_limits"]
 
 #: Largest degree of a design's number field that the exact routines accept.
 MAX_DEGREE = 12
-#: Default budget of one symbolic step (seconds of CPU time, :func:`cpu_seconds`).
-STEP_SECONDS = 30
+#: The environment variable that sets :data:`STEP_SECONDS` for a process (seconds of CPU time), read once
+#: at import: e.g. a slower machine's longer budget, or a test that must see a step stopped sooner.
+STEP_SECONDS_VARIABLE = "PPPS_STEP_SECONDS"
+
+
+def _step_seconds(default: float = 30) -> float:
+    value = os.environ.get(STEP_SECONDS_VARIABLE, "").strip()
+    try:
+        seconds = float(value) if value else default
+    except ValueError:
+        raise ValueError(f"{STEP_SECONDS_VARIABLE} must be a number of seconds, not {value!r}") from None
+    if not seconds > 0:
+        raise ValueError(f"{STEP_SECONDS_VARIABLE} must be positive, not {value!r}")
+    return int(seconds) if float(seconds).is_integer() else seconds
+
+
+#: Default budget of one symbolic step (seconds of CPU time, :func:`cpu_seconds`): 30, or the value of
+#: :data:`STEP_SECONDS_VARIABLE`.
+STEP_SECONDS = _step_seconds()
 
 
 class ComputationLimitError(RuntimeError):

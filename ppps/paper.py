@@ -114,7 +114,7 @@ ITEMS = (
         "input"),
     _eq(5, _G, "C2 from the joints of leg 2 (leg frame turned by 2pi/3)",
         r"{\bf C}_2=[-\rho_{2x}/2-\sqrt{3}\rho_{2y}/2, \sqrt{3}\rho_{2x}/2-\rho_{2y}/2, \rho_{2z}]^T", CHAPTERS[0]),
-    _eq(6, _G, "C3 from the joints of leg 3 (leg frame turned by -2pi/3)",
+    _eq(6, _G, "C3 from the joints of leg 3 (leg frame turned by \u22122pi/3)",
         r"{\bf C}_3=[-\rho_{3x}/2+\sqrt{3}\rho_{3y}/2, -\sqrt{3}\rho_{3x}/2-\rho_{3y}/2, \rho_{3z}]^T", CHAPTERS[0]),
     _eq(7, _G, "Platform vertex V1 in the moving frame", r"{\bf V}_1=[0,0,0]^T", CHAPTERS[0], "input"),
     _eq(8, _G, "Platform vertex V2 in the moving frame", r"{\bf V}_2=[-\sqrt{3}/2, 1/2, 0]^T", CHAPTERS[0], "input"),

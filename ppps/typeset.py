@@ -11,10 +11,38 @@ import re
 
 import sympy as sp
 
-__all__ = ["sci", "largest_residual_words", "tex_width", "break_tex", "break_sum", "lines_aligned"]
+__all__ = ["sci", "signed", "angles_words", "largest_residual_words", "tex_width", "break_tex", "break_sum", "lines_aligned"]
 
 #: The printed width (in :func:`tex_width` units) of a displayed formula that fits the text column at 800 px.
 COLUMN = 58
+
+
+#: The minus sign of running text (U+2212), not the hyphen.
+MINUS = "\u2212"
+
+
+def signed(text) -> str:
+    """A number written for running text, outside mathematics: a leading hyphen becomes the minus sign.
+
+    Examples
+    --------
+    >>> signed(-120), signed("-2/3"), signed(15)
+    ('−120', '−2/3', '15')
+    """
+    text = str(text)
+    return MINUS + text[1:] if text.startswith("-") else text
+
+
+def angles_words(angles, last: str = ", ") -> str:
+    """Leg angles for running text, each with its minus sign: ``0, 120, −120`` (``last`` before the last).
+
+    Examples
+    --------
+    >>> angles_words([0, 100, -130], last=" and ")
+    '0, 100 and −130'
+    """
+    words = [signed(a) for a in angles]
+    return ", ".join(words[:-1]) + last + words[-1] if len(words) > 1 else "".join(words)
 
 
 def largest_residual_words(values, tolerance: float = 1e-12) -> str:

@@ -25,6 +25,8 @@ import pytest
 from ppps.book import ROOT
 from ppps.book.driver import CACHE
 from ppps.memo import SHARED_RESULTS_VARIABLE
+from ppps.numberfield import STEP_SECONDS_VARIABLE
+from ppps.book.record import BUDGET_VERDICT
 
 pytestmark = pytest.mark.book
 
@@ -37,10 +39,13 @@ DESIGNS = {
 }
 
 #: A layout whose field has the largest degree the exact routines take (12: legs 0, 95, -125 degrees),
-#: for the self-motion chapter only: its Singular steps can use up their CPU budgets, and the chapter
-#: must then complete with what it has (each such step recorded as not computed within the budget).
+#: for the self-motion chapter only: its Singular steps use up their CPU budgets, and the chapter must
+#: then complete with what it has (each such step recorded as not computed within the budget).
 HARD = {"degree-12": {"leg_angles_deg": [0, 95, -125]}}
 HARD_CHAPTER = "04-self-motion-orientations"
+#: The CPU budget of a symbolic step in that run (``PPPS_STEP_SECONDS``; the book's is 30 s): the same step
+#: (the check of the first component's basis, which takes longer than 30 s there) is stopped, 24 s sooner.
+HARD_STEP_SECONDS = 6
 
 #: The sampling sizes of these runs, the smallest each chapter accepts or close to it (see
 #: ppps.book.params.PARAMETERS); a chapter takes those of its template's parameters cell.
@@ -57,11 +62,12 @@ def run_parameters(template: Path, design: str) -> dict:
     return dict({**DESIGNS, **HARD}[design], design_name=design, **{k: v for k, v in SAMPLING.items() if k in names})
 
 
-#: papermill through its Python API, with the driver's IPC kernels (no port race between the two at a time)
-_EXECUTE = ("import json, sys, papermill; from ppps.book.kernel import KERNEL_MANAGER; "
+#: papermill through its Python API, with the driver's IPC kernels (no port race between the two at a time) and
+#: its engine, which writes the output notebook once (ppps.book.kernel)
+_EXECUTE = ("import json, sys, papermill; from ppps.book.kernel import execution_options; "
             "papermill.execute_notebook(sys.argv[1], sys.argv[2], parameters=json.loads(sys.argv[3]), "
             "kernel_name='python3', cwd=sys.argv[4], execution_timeout=600, progress_bar=False, "
-            "kernel_manager_class=KERNEL_MANAGER)")
+            "**execution_options())")
 
 
 def _command(template: Path, out: Path, params: dict) -> list:
@@ -83,6 +89,8 @@ def executed(tmp_path_factory):
             chapter, design = jobs.pop(0)
             out = out_dir / f"{chapter}--{design}.ipynb"
             env_run = dict(env, PPPS_RECORD_FILE=str(out_dir / f"{chapter}--{design}.records.json"))
+            if design in HARD:
+                env_run[STEP_SECONDS_VARIABLE] = str(HARD_STEP_SECONDS)
             template = ROOT / "notebooks" / f"{chapter}.ipynb"
             proc = subprocess.Popen(_command(template, out, run_parameters(template, design)),
                                     env=env_run, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -92,7 +100,10 @@ def executed(tmp_path_factory):
             chapter, design, proc, start = item
             if proc.poll() is not None:
                 output = proc.stdout.read()
-                results[(chapter, design)] = (proc.returncode, output[-3000:], time.perf_counter() - start)
+                records = out_dir / f"{chapter}--{design}.records.json"
+                stopped = [r["step"] for r in (json.loads(records.read_text()) if records.exists() else [])
+                           if r.get("verdict") == BUDGET_VERDICT]
+                results[(chapter, design)] = (proc.returncode, output[-3000:], time.perf_counter() - start, stopped)
                 running.remove(item)
     return results
 
@@ -100,12 +111,14 @@ def executed(tmp_path_factory):
 @pytest.mark.parametrize("design", list(DESIGNS))
 @pytest.mark.parametrize("chapter", CHAPTERS)
 def test_chapter_runs_for_design(executed, chapter, design):
-    code, output, seconds = executed[(chapter, design)]
+    code, output, seconds, _ = executed[(chapter, design)]
     assert code == 0, f"{chapter} for {design} ({DESIGNS[design]}) failed after {seconds:.0f} s:\n{output}"
 
 
 @pytest.mark.parametrize("design", list(HARD))
 def test_the_self_motion_chapter_completes_at_the_hardest_layout(executed, design):
-    """Chapter 4 at a field of degree 12 finishes; a step past its CPU budget is recorded, not fatal."""
-    code, output, seconds = executed[(HARD_CHAPTER, design)]
+    """Chapter 4 at a field of degree 12 finishes; a step past its CPU budget is recorded, not fatal (the
+    run's budget is :data:`HARD_STEP_SECONDS`; at the book's 30 s the same step is stopped, see ``make bench``)."""
+    code, output, seconds, stopped = executed[(HARD_CHAPTER, design)]
     assert code == 0, f"{HARD_CHAPTER} for {design} ({HARD[design]}) failed after {seconds:.0f} s:\n{output}"
+    assert stopped, f"{HARD_CHAPTER} for {design}: no step was stopped by its budget of {HARD_STEP_SECONDS} s"

@@ -63,6 +63,8 @@ TEXT_PATTERNS = {
     "program identifier": re.compile(r"(?<![\w./-])[A-Za-z][A-Za-z0-9]*_[a-z0-9]+_[a-z0-9_]+\b"),
     # a sentence that announces what follows and ends there ("Factor f1 gives Σ1:" with nothing after it)
     "dangling colon": re.compile(r"\bgives\s*:\s*$"),
+    # a hyphen where running text means a minus sign ("legs at 0, 120 and -120 degrees"): U+2212 is the sign
+    "hyphen as minus sign": re.compile(r"(?:(?<=\s)|(?<=\()|^)-\d"),
 }
 #: name -> pattern, on the LaTeX source of the mathematics.
 MATH_PATTERNS = {
@@ -149,7 +151,7 @@ def findings(name: str, html: str) -> list[str]:
         for what, pattern in TEXT_PATTERNS.items():
             if what == "timing" and name in TIMINGS_ALLOWED:
                 continue
-            if what in ("None", "program identifier") and name in PYTHON_VALUES_ALLOWED:
+            if what in ("None", "program identifier", "hyphen as minus sign") and name in PYTHON_VALUES_ALLOWED:
                 continue
             m = pattern.search(block)
             if m:
@@ -230,6 +232,8 @@ def _page(body: str) -> str:
     ("<li>on <span class='math'>\\(\\Sigma_{1}\\)</span>: 3600 points, largest <span class='math'>\\(\\sigma_{\\min}\\)</span> = "
      "<span class='math'>\\(5.5 \\times 10^{-16}\\)</span></li>", "numerical zero as a value (text and math)"),
     ("<p>The identities D_complex_form, D_side_forms hold.</p>", "program identifier"),
+    ("<p>A skew layout, legs at 0, 100 and -130 degrees.</p>", "hyphen as minus sign"),
+    ("<p>turn the base by -15°, reverse the passive axis</p>", "hyphen as minus sign"),
     ("<p>Factor <span class='math'>\\(f_1\\)</span> gives <span class='math'>\\(\\Sigma_1\\)</span>:</p>", "dangling colon"),
     ("<p><span class='math'>\\(p_6 = \\left(1\\right) g_{3}\\)</span></p>", "cofactor 1 in math"),
     ("<li>direction (1, 0, 0); <span class='math'>\\(|\\mathbf A\\mathbf t| = 7.9 \\times 10^{-17}\\)</span>.</li>",
@@ -251,6 +255,7 @@ def test_the_scanner_finds_program_output(body, expected):
     "<p>The pose <span class='math'>\\(q = (1, 0, 0, 0)\\)</span> is the home position, q1 ≥ 0.</p>",
     "<p>Within 120 s and at 2.4 × 10⁻¹⁷; a coefficient of 1.5 × 10⁻²⁷ at ε = 10⁻⁷. None of them moves.</p>",
     "<p>The circle q(s) = cos(s) a + sin(s) b.</p>",
+    "<p>Pages 56-61 and chapters 1–4; legs at 0, 100 and −130 degrees, a 3-RPR robot.</p>",
     "<p>Four components, two of them real; two components, one of them real; one component, which is real.</p>",
     "<p>a tilt of −0.05 and 0.0001, radius 1.0154, ratio 2 to six decimals; x = 1/√3 and √(x + 1)</p>",
     "<p><span class='math'>\\(1.5 \\times 10^{-27}\\)</span></p>",

@@ -22,9 +22,9 @@ from tests.test_reader import SKIPPED_PAGES, reader_parts
 #: The works and tools the text may name; each must be cited where it is named.
 NAMES = ("Bonev", "Wenger", "Briot", "Chen", "Caro", "Byun", "Husty", "Karger", "Wohlhart", "Siropa", "SymPy",
          "python-flint", "Singular", "papermill", "Jupyter Book", "CaPaMan", "NumPy", "Matplotlib", "pandas",
-         "repo2docker", "BinderHub")
+         "repo2docker", "BinderHub", "Plotly")
 #: Names a page may write in lower or upper case ("numpy.roots", "Matplotlib's").
-ANY_CASE = {"Siropa", "NumPy", "Matplotlib", "pandas", "CaPaMan", "BinderHub"}
+ANY_CASE = {"Siropa", "NumPy", "Matplotlib", "pandas", "CaPaMan", "BinderHub", "Plotly"}
 #: Words that are also English: a name at the start of a sentence or block is the word ("Singular surfaces").
 SENTENCE_WORDS = {"Singular"}
 BIBLIOGRAPHY = BOOK / "references.bib"

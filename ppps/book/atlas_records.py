@@ -25,7 +25,7 @@ CSV_NAME = "atlas.csv"
 BOOK = Path(__file__).resolve().parents[2] / "book"
 #: the summary table's columns (one row per design); the page splits them in two tables
 SUMMARY_COLUMNS = ("design", "legs (deg)", "edge", "mechanism", "DKM degree", "home modes", "self-motion components",
-                   "real components", "platform along the self-motion", "tilt R33", "motion",
+                   "real components", "platform along the self-motion", "$R_{33} = \\cos\\beta$", "motion",
                    "det A factors", "surfaces (q1 eliminated)", "unrotated platform singular",
                    "DKM Galois group", "kept joint of degree 2", "aspects", "Figure 1's aspect",
                    "home modes' aspects", "self-motions border", "reached from Figure 1",
@@ -208,7 +208,7 @@ def summary_row(p: dict) -> dict:
         "mechanism": mechanism_text(p),
         "DKM degree": p["dkm_degree"], "home modes": home, "self-motion components": len(comps),
         "real components": len(real), "platform along the self-motion": ", ".join(branches) or "none",
-        "tilt R33": _minus(", ".join(number_text(v) for v in r33)) or "—", "motion": "; ".join(motions) or "—",
+        "$R_{33} = \\cos\\beta$": _minus(", ".join(number_text(v) for v in r33)) or "—", "motion": "; ".join(motions) or "—",
         "det A factors": len(p["singularity_factors"]),
         "surfaces (q1 eliminated)": "; ".join(f"{s['type']}" for s in p["surfaces"]),
         "unrotated platform singular": "yes" if p["home_singular"] else "no",
@@ -387,8 +387,8 @@ CSV_COLUMNS = {
     "home_isolated_modes": "the isolated real assembly modes at the home actuation",
     "self_motion_components": "the components of the self-motion conditions",
     "real_self_motion_components": "those with real points",
-    "tilt_r33_min": "the smallest tilt R33 of the platform along a real self-motion (empty: none)",
-    "tilt_r33_max": "the largest such tilt R33 (empty: none)",
+    "tilt_r33_min": "the smallest R33 (the cosine of the platform's tilt) along a real self-motion (empty: none)",
+    "tilt_r33_max": "the largest such R33 (empty: none)",
     "det_a_factors": "the factors of det A",
     "singularity_surfaces": "the surfaces of parallel singularities once q1 is eliminated",
     "home_pose_singular": "whether the unrotated platform (the orientation of Figure 1's pose) is a parallel singularity",

@@ -151,10 +151,11 @@ def measure_symbolic() -> list[dict]:
     """Each symbolic step with SymPy and, where there is one, with the independent engine."""
     import ppps
     from ppps import engines
+    from ppps.typeset import angles_words
 
     rows = []
     for d in (ppps.paper_design(), ppps.Design(leg_angles_deg=SYMBOLIC_LAYOUT)):
-        label = "" if d == ppps.paper_design() else f" [legs {', '.join(map(str, SYMBOLIC_LAYOUT))}]"
+        label = "" if d == ppps.paper_design() else f" [legs {angles_words(SYMBOLIC_LAYOUT)}]"
         for name, sympy_step, flint_step in engines.benchmark_steps(d):
             t_sympy, _ = _timed(sympy_step)
             t_flint = _timed(flint_step)[0] if flint_step else None
@@ -169,11 +170,16 @@ def measure_hard_layout(angles=HARD_LAYOUT) -> list[dict]:
     step budget (:data:`ppps.numberfield.STEP_SECONDS`); a step past it is listed as such (the
     chapter then goes on without it, see :func:`ppps.book.record.within_budget`)."""
     import ppps
-    from ppps import engines, numberfield
+    from ppps import engines, numberfield, orientations
 
     d = ppps.Design(leg_angles_deg=angles)
     rows = []
-    for name, step, _ in engines.benchmark_steps(d):
+    steps = [(name, step) for name, step, _ in engines.benchmark_steps(d)]
+    # chapter 4's check of the first component's elimination basis (reduced, in the ideal), the basis made first
+    elim, relations = orientations.self_motion_elimination(d, component=0), orientations.elimination_relations(d, 0)
+    steps.append(("checks of the elimination basis (reduced, in the ideal)",
+                  lambda: orientations.basis_checks(d, 0, elim, relations)))
+    for name, step in steps:
         start = numberfield.cpu_seconds()
         try:
             with numberfield.time_budget(d, name):

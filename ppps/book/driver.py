@@ -47,7 +47,8 @@ from ..memo import SHARED_RESULTS_VARIABLE
 from . import package
 from . import plan as _plan
 from .plan import BOOK, ROOT, PlanError, Run, load_plan
-from .kernel import KERNEL_MANAGER
+from .kernel import execution_options
+from ..numberfield import STEP_SECONDS_VARIABLE
 
 BUILD = ROOT / "_build"
 HTML = BUILD / "html"
@@ -107,6 +108,7 @@ def cache_key(run: Run) -> str:
         h.update(str(src.relative_to(ROOT / "ppps")).encode())
         h.update(src.read_bytes())
     h.update(_environment_digest().encode())
+    h.update(os.environ.get(STEP_SECONDS_VARIABLE, "").encode())  # a budget set for the process changes results
     h.update(_finishing_code())
     for f in run.inputs:  # files the run reads (the atlas's summary: the profiles' records)
         h.update(_plan._relative(f).encode())
@@ -296,7 +298,7 @@ def execute_run(run: Run) -> Outcome:
             papermill.execute_notebook(
                 str(template), str(out_nb), parameters=run.parameters, kernel_name="python3",
                 cwd=str(BOOK), execution_timeout=EXECUTION_TIMEOUT, progress_bar=False,
-                log_output=False, report_mode=False, kernel_manager_class=KERNEL_MANAGER)
+                log_output=False, report_mode=False, **execution_options())
         except papermill.PapermillExecutionError as exc:
             FAILED.mkdir(parents=True, exist_ok=True)
             kept = FAILED / f"{run.output}.ipynb"

@@ -70,7 +70,8 @@ def readable(text: str) -> str:
     product star a middle dot, the booleans ``True``/``False`` the words yes/no, Python list brackets
     and quotes are dropped,
     ``>=``, ``<=``, ``!=`` and ``pi`` become ≥, ≤, ≠ and π, ``1e-5`` becomes 10⁻⁵, bare LaTeX
-    fragments (``q_{1}^{2}``) are put in math mode, and so are the variables ``rho1y`` and ``q1``.
+    fragments (``q_{1}^{2}``) are put in math mode, and so are the variables ``rho1y`` and ``q1``, the
+    determinants ``det A``, ``det B`` (bold, as matrices) and the points ``A1``, ``C3``, ``V2`` (bold, as vectors).
 
     Examples
     --------
@@ -78,6 +79,8 @@ def readable(text: str) -> str:
     'q2² + 3·√3/4 = 0 is reduced: no; p_1, p_2'
     >>> readable("rho1y + rho2y != 0 within 2.4e-17, angles of 2pi/3, q1 >= 0")
     '$\\rho_{1y}$ + $\\rho_{2y}$ ≠ 0 within 2.4 × 10⁻¹⁷, angles of 2π/3, $q_{1}$ ≥ 0'
+    >>> readable("det B never vanishes; C3 from the joints of leg 3, and $\\det A$ as printed")
+    '$\\det\\mathbf{B}$ never vanishes; $\\mathbf{C}_{3}$ from the joints of leg 3, and $\\det A$ as printed'
     """
     import re
 
@@ -103,6 +106,8 @@ def readable(text: str) -> str:
     for k in range(0, len(parts), 2):
         parts[k] = re.sub(r"\brho_?([1-3i])([xyz])\b", r"$\\rho_{\1\2}$", parts[k])
         parts[k] = re.sub(r"\bq([1-4])\b", r"$q_{\1}$", parts[k])
+        parts[k] = re.sub(r"\bdet ([A-Z])\b", r"$\\det\\mathbf{\1}$", parts[k])
+        parts[k] = re.sub(r"\b([ACV])([1-3])\b", r"$\\mathbf{\1}_{\2}$", parts[k])
     return "$".join(parts)
 
 

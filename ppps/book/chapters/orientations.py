@@ -113,7 +113,7 @@ def design_line(design) -> Markdown:
     """The design of the page in one sentence: name, leg frames, edge and number field."""
     K = design.field
     return Markdown(f"Design: **{design.name}**, leg frames at "
-                    f"{', '.join(sp.latex(a) for a in design.leg_angles_deg)} degrees, platform edge "
+                    f"${', '.join(sp.latex(a) for a in design.leg_angles_deg)}$ degrees, platform edge "
                     f"${sp.latex(design.edge)}$. Number field of degree {K.degree}"
                     + ("" if K.radicals else f", with ${K.latex_definition()}$") + ".")
 
