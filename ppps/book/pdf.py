@@ -36,7 +36,7 @@ from .driver import BUILD, HTML, ROOT, _source_date_epoch, html_key
 from .plan import BOOK
 from .site import PDF_NAME, PLOTLY_JS, authors, repository_url
 
-__all__ = ["PDF", "PDF_NAME", "LEFT_OUT", "build_singlehtml", "book_facts", "destinations", "print_pdf",
+__all__ = ["PDF", "PDF_NAME", "LEFT_OUT", "build_singlehtml", "book_facts", "destinations", "without_left_out", "print_pdf",
            "build_pdf", "main"]
 
 PDF_DIR = BUILD / "pdf"
@@ -118,19 +118,15 @@ _PREPARE = r"""(facts) => {
   const text = h => { const c = h.cloneNode(true); c.querySelectorAll('.headerlink').forEach(a => a.remove());
                       return c.textContent.trim(); };
   // the API reference is left out of the printed book (it is the page api.html of the HTML book): its
-  // section goes, and every link into it keeps its text but no longer links
-  const left = [];
-  facts.left_out.forEach(name => {
-    const mark = article.querySelector(`span[id="document-${name}"]`);
-    const sec = mark && mark.nextElementSibling;
-    if (!sec || sec.tagName !== 'SECTION') return;
-    const ids = new Set([`document-${name}`, sec.id].concat(Array.from(sec.querySelectorAll('[id]')).map(e => e.id)));
-    mark.remove(); sec.remove();
-    left.push(name);
+  // section was cut from the page before it was loaded (without_left_out), and every link into it keeps
+  // its text but no longer links (the strict build leaves no other link to a missing element)
+  const left = facts.left_out;
+  if (left.length) {
     document.querySelectorAll('a[href^="#"]').forEach(a => {
-      if (ids.has(decodeURIComponent(a.getAttribute('href').slice(1)))) a.replaceWith(...a.childNodes);
+      const id = decodeURIComponent(a.getAttribute('href').slice(1));
+      if (id && !document.getElementById(id)) a.replaceWith(...a.childNodes);
     });
-  });
+  }
   const kept = sections.filter(sec => sec.isConnected);
   // each contents line: the heading, then its page number (set by the second printing; the slot keeps its
   // width in the first, so that setting the numbers moves nothing)
@@ -241,8 +237,46 @@ def destinations(pdf: Path) -> dict[str, int]:
     return found
 
 
+def without_left_out(index: Path, names=LEFT_OUT) -> tuple[Path, list[str]]:
+    """A copy of the singlehtml page ``index`` without the pages ``names`` (their ``span#document-NAME``
+    and the section after it), written next to it, and the names found; the browser then neither
+    typesets nor lays out what is not printed (the API reference is nearly half of the page).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> page = Path(tempfile.mkdtemp()) / "intro.html"
+    >>> _ = page.write_text('<p>a</p><span id="document-api"></span><section id="x"><section>b</section></section><p>c</p>')
+    >>> cut, found = without_left_out(page, ["api", "none"])
+    >>> cut.read_text(), found
+    ('<p>a</p><p>c</p>', ['api'])
+    """
+    text = index.resolve().read_text(encoding="utf-8")
+    found = []
+    for name in names:
+        start = text.find(f'<span id="document-{name}"></span>')
+        opened = text.find("<section", start)
+        if start < 0 or opened < 0:
+            continue
+        depth, at = 0, opened
+        for m in re.compile(r"<section\b|</section>").finditer(text, opened):
+            depth += 1 if m.group(0) == "<section" else -1
+            if depth == 0:
+                at = m.end()
+                break
+        text = text[:start] + text[at:]
+        found.append(name)
+    cut = index.resolve().with_name("ppps-print.html")
+    cut.write_text(text, encoding="utf-8")
+    return cut, found
+
+
 def print_pdf(index: Path, out: Path, facts: dict) -> dict:
-    """Print the singlehtml ``index`` to the PDF ``out`` in headless Chromium; return what was printed."""
+    """Print the singlehtml ``index`` to the PDF ``out`` in headless Chromium; return what was printed.
+
+    Printed twice: the first printing only tells on which page each heading of the contents is (untagged,
+    without bookmarks: neither changes the layout), the second sets those numbers and is the book's PDF.
+    """
     from playwright.sync_api import sync_playwright
 
     if not CHROMIUM.exists():
@@ -268,6 +302,7 @@ def print_pdf(index: Path, out: Path, facts: dict) -> dict:
                    header_template=header, footer_template=footer,
                    margin={"top": "16mm", "bottom": "16mm", "left": "14mm", "right": "14mm"})
     out.parent.mkdir(parents=True, exist_ok=True)
+    page_file, left_out = without_left_out(index)
     with sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=str(CHROMIUM), headless=True, args=ARGS)
         try:
@@ -279,11 +314,11 @@ def print_pdf(index: Path, out: Path, facts: dict) -> dict:
                 """A fresh page of the book, typeset, prepared for printing (each printing gets its own: a page
                 once printed does not lay out the same again)."""
                 page = context.new_page()
-                page.goto(index.resolve().as_uri(), wait_until="load")
+                page.goto(page_file.as_uri(), wait_until="load")
                 page.wait_for_function("() => !window.MathJax || (MathJax.startup && MathJax.startup.promise)")
                 page.evaluate("() => window.MathJax ? MathJax.startup.promise : null")
                 page.emulate_media(media="print")
-                info = page.evaluate(_PREPARE, dict(facts, left_out=list(LEFT_OUT), left_out_note=LEFT_OUT_NOTE))
+                info = page.evaluate(_PREPARE, dict(facts, left_out=left_out, left_out_note=LEFT_OUT_NOTE))
                 page.wait_for_function("() => Array.from(document.images).every(i => i.complete)")
                 return page, info
 
@@ -292,7 +327,7 @@ def print_pdf(index: Path, out: Path, facts: dict) -> dict:
             first = out.with_suffix(".first.pdf")
             t0 = time.perf_counter()
             page, info = prepared()
-            page.pdf(path=str(first), **options)
+            page.pdf(path=str(first), **dict(options, tagged=False, outline=False))
             page.close()
             where = destinations(first)
             first.unlink()
