@@ -14,7 +14,7 @@ from ppps.book.chapters.layout import group_name
 
 __all__ = ["design_names", "profile_list", "overview_sentence", "determinant_sentence", "gaps_of",
            "domain_sentence", "laws_sentence", "galois_sentence", "reach_sentence", "turned_sentence",
-           "edge_sentence", "summary"]
+           "edge_sentence", "summary", "mechanisms_intro", "derivation_dropdown", "NO_TURNED", "NO_TWO_EDGES"]
 
 
 def design_names(records) -> str:
@@ -153,3 +153,34 @@ def summary(records, n_mechanisms: int, sym: dict, step_deg: float, on_home, mot
                "* Whether every layout's direct kinematics is solved by square roots was not established.\n")
             + f"* A robot assembled as in Figure 1 reaches a self-motion without crossing a singularity for "
             f"{design_names(yes)} only.\n")
+
+
+#: The atlas's sentences where it has no turned copy, or no layout with two edges.
+NO_TURNED = "No design of this atlas is a turned copy of another."
+NO_TWO_EDGES = "No layout of this atlas appears with two edges."
+
+
+def mechanisms_intro(n_designs: int, n_mechanisms: int) -> str:
+    """The sentence before the table of mechanisms.
+
+    Examples
+    --------
+    >>> mechanisms_intro(8, 5)
+    'The eight designs are five mechanisms:'
+    """
+    return f"The {number_word(n_designs)} designs are {number_word(n_mechanisms)} mechanisms:"
+
+
+def derivation_dropdown(title: str, body: str) -> str:
+    """A derivation in a closed admonition (MyST), opened by the reader.
+
+    Examples
+    --------
+    >>> print(derivation_dropdown("The derivation, step by step", "Step 1."))
+    :::{admonition} The derivation, step by step
+    :class: dropdown
+    <BLANKLINE>
+    Step 1.
+    :::
+    """
+    return f":::{{admonition}} {title}\n:class: dropdown\n\n{body}\n:::"

@@ -8,6 +8,8 @@ from ppps import typeset
 from ppps.typeset import largest_residual_words
 from ppps.book.atlas_records import counted, counted_of, number_word, scientific
 
+from . import printed_elsewhere
+
 __all__ = ["design_sentence", "distance_text", "quartic_text", "equal_heights_text", "branches_text",
            "component_heading", "components_text", "component_table", "home_pieces", "home_text", "axes_text",
            "posture_text", "posture_summary", "motion_table", "motion_text", "family_orientation", "cardanic_text",
@@ -15,12 +17,29 @@ __all__ = ["design_sentence", "distance_text", "quartic_text", "equal_heights_te
            "yes", "tex_or_size", "orientation", "PRINTED", "eq19_reason", "equal_heights_reason", "eq19_display", "equation",
            "quartic_failures", "component_failures", "home_failures", "perturbation_failures", "map_failures",
            "distance_failures", "height_failures", "motion_failures", "components_markdown", "fig2_text", "map_panels",
-           "page_checks", "exact_family_text", "perturbation_directions", "design_name", "roots_text", "math_block", "cardanic_read_off", "exact_family_intro"]
+           "page_checks", "exact_family_text", "perturbation_directions", "design_name", "roots_text", "math_block", "cardanic_read_off", "exact_family_intro",
+           "printed_elsewhere", "conditions_sentence", "NO_ANIMATION"]
 
 #: the tilt branches of the self-motion components in words
 BRANCH = {"flipped": "flipped horizontal platforms ($R_{33}=-1$)", "upright": "upright horizontal platforms ($R_{33}=1$)",
           "tilted": "tilted platforms", "vertical": "vertical platforms ($R_{33}=0$)", "any tilt": "any tilt",
           "no real tilt": "no real tilt"}
+
+
+#: What the animation's place says for a design without a real self-motion.
+NO_ANIMATION = "No self-motion to animate."
+
+
+def conditions_sentence(same_ideal: bool) -> str:
+    """Whether the computed self-motion conditions are the paper's three (the paper's page only).
+
+    Examples
+    --------
+    >>> conditions_sentence(True)
+    "The computed conditions are the paper's three (one component, equal reduced Groebner bases)."
+    """
+    return ("The computed conditions " + ("are" if same_ideal else "are not")
+            + " the paper's three (one component, equal reduced Groebner bases).")
 
 
 def yes(flag) -> str:

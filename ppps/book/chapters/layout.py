@@ -17,7 +17,7 @@ __all__ = ["degree_list", "opening", "design_line", "home_sentence", "component_
            "constants_sentence", "motion_sentence", "gaps_text", "mechanism_sentence", "det_A_formulas",
            "singularity_sentence", "aspects_sentence", "border_sentence", "sharing_sentence",
            "det_check_sentence", "canonical_check_sentence", "aspects_check_sentence", "group_name",
-           "rotation_sentence", "summary"]
+           "rotation_sentence", "summary", "components_in_all"]
 
 
 def degree_list(angles) -> str:
@@ -250,3 +250,15 @@ def summary(profile, equivalence) -> str:
                f"Figure 1's pose in aspect {asp.home}; a robot assembled as in Figure 1 "
                + ("can" if asp.reachable else "cannot") + " reach a self-motion without crossing a singularity.\n")
             + ("* This layout is a turned copy of another, and the two profiles agree.\n" if equivalence else ""))
+
+
+def components_in_all(components) -> str:
+    """The profile's count of self-motion components and of those with real points.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace as C
+    >>> components_in_all([C(real=True), C(real=False)])
+    'In all: two components, one of them with real points.'
+    """
+    return "In all: " + counted_of(len(components), sum(c.real for c in components), "component", "with real points") + "."

@@ -26,7 +26,7 @@ __all__ = [
     "tangential_verdict", "spreads_sentence", "fibre_table", "any_position_verdict", "figure_verdict",
     "point_label", "summary", "glance", "split_budget_sentence", "condition_residual_sentence",
     "engines_sentence", "engines_skipped", "home_fibre_shown",
-]
+    "POSITION_FREE", "NO_NORM_NOT_COMPUTED", "PIECES_INTRO", "INTERSECTION_PIECES", "HOME_ISOLATED"]
 
 #: the names the reader sees for the computation's helper symbols: s is sqrt(3), X and Y the tilt
 #: entries R31 and R32 of the rotation (Eq. (1))
@@ -723,3 +723,15 @@ def home_fibre_shown(fibre, pieces) -> list:
     return [Markdown("For the paper's design the home pose has actuated values on the self-motion component. "
                      "The fibre through the home pose (" + basis_words(fibre).rstrip(".") + "), piece by piece:"),
             pieces_math(pieces)]
+
+
+#: After the conditions on the pose, once checked free of the position.
+POSITION_FREE = Markdown("None of them involves $x, y, z$.")
+#: In place of the elimination without the unit norm when the one with it did not finish.
+NO_NORM_NOT_COMPUTED = Markdown("Not computed: the elimination with the unit norm did not finish within its budget.")
+#: Before the pieces of a zero set, and of the intersection with the surfaces (chapter 4).
+PIECES_INTRO = Markdown("Its zero set, piece by piece:")
+INTERSECTION_PIECES = Markdown("Pieces of the intersection:")
+#: The paper's home fibre (its page only), once checked: a curve, with the home posture an isolated point.
+HOME_ISOLATED = Markdown("The fibre is one-dimensional, but the home posture itself is an isolated point of it: what "
+                         "moves is a *flipped* platform with the same actuated values.")

@@ -12,6 +12,7 @@ import sympy as sp
 
 from ... import symbols as S
 from ...typeset import break_sum, largest_residual_words, sci, tex_width
+from . import design_legs, printed_elsewhere
 
 __all__ = ["plural", "equation", "design_sentence", "surface_names", "factors_tex", "twist_words", "glance",
            "det_A_display", "det_A_sentence", "printed_factor_lines", "printed_product_sentence", "design_legs",
@@ -21,7 +22,7 @@ __all__ = ["plural", "equation", "design_sentence", "surface_names", "factors_te
            "rotation_forms_display", "tilt_torsion_display", "tilt_torsion_det", "tilt_torsion_sentence",
            "twist_lines", "aspects_sentence", "sigma_lines", "scan_sentence", "scan_labels", "comparison_table",
            "comparison_sentence", "summary", "verdicts_note", "jacobian_A_markdown", "serial_sentence",
-           "printed_elsewhere"]
+           "printed_elsewhere", "surface_count_sentence"]
 
 
 def plural(n: int, noun: str, plural_form: str | None = None) -> str:
@@ -174,31 +175,6 @@ def printed_product_sentence(cmp) -> str:
     return (f"Printed product against $\\det\\mathbf A$: **{cmp.verdict}**"
             + (f", printed $=$ ${sp.latex(cmp.constant)}\\,\\det\\mathbf A$" if cmp.constant not in (None, 1) else "")
             + (" on unit quaternions." if cmp.needs_unit_norm else "."))
-
-
-def design_legs(design) -> str:
-    """``$0^\\circ$, $100^\\circ$, $-130^\\circ$, edge $1$``: the design in words for a sentence."""
-    return ", ".join(f"${sp.latex(a)}^\\circ$" for a in design.leg_angles_deg) + f", edge ${sp.latex(design.edge)}$"
-
-
-#: What each printed item of §3 gives for the paper's Delta base, and what takes its place on another design's page.
-_PRINTED_ELSEWHERE = {
-    "eq-21": ("The printed Eq. (21) is the factorization for the paper's Delta base (legs at $0^\\circ$, "
-              "$120^\\circ$, $-120^\\circ$, edge $1$), not for this design (legs at {legs}). Its place is taken by "
-              "the derived factorization above, whose factors are:"),
-    "eq-22": "The printed Eq. (22) gives the two surfaces of the paper's Delta base; for this design the derived "
-             "surfaces above take its place.",
-    "claim-cylinder-ellipsoid": "The paper names the two surfaces of its Delta base a cylinder and an ellipsoid; the "
-                                "types of this design's surfaces are those listed above.",
-    "comparison": "This run is the paper's design itself; each variant's page sets its own design beside the paper's "
-                  "here, quantity by quantity.",
-}
-
-
-def printed_elsewhere(item: str, design) -> str:
-    """On a page where the print does not apply (or, for ``"comparison"``, on the paper's own page): what
-    stands in the place of the printed ``item`` (``eq-21``, ``eq-22``, ``claim-cylinder-ellipsoid``)."""
-    return _PRINTED_ELSEWHERE[item].format(legs=design_legs(design))
 
 
 def general_display(G) -> str:
@@ -541,3 +517,14 @@ def factor_surfaces_sentence(factors, names, surface_of) -> str:
     parts = [f"$f_{{{k}}} = {sp.latex(f)}$ gives ${names[j]}$"
              for k, ((f, _), j) in enumerate(zip(factors, surface_of), start=1)]
     return "Of the factors of $\\det\\mathbf A$, " + "; ".join(parts) + ". The surfaces:"
+
+
+def surface_count_sentence(names, types) -> str:
+    """How many singularity surfaces this run has, and their types (bold names).
+
+    Examples
+    --------
+    >>> surface_count_sentence(["\\Sigma_1"], ["an ellipsoid"])[:24]
+    'This run has 1 surface: '
+    """
+    return f"This run has {plural(len(names), 'surface')}: " + surface_types(names, types, bold=True) + "."
