@@ -9,7 +9,7 @@ kernels can collide.  Papermill takes the class by name:
 
 Papermill also writes the output notebook twice per cell (when the cell starts and when it ends), so
 that a long run can be watched.  Each write serializes and validates the whole notebook; for a chapter
-of 60 cells with its figures that is 120 writes and about 3 s of CPU per run, more than the kernel's
+of 60 cells with its figures that is 120 writes and 1 to 2 s of CPU per run, more than the kernel's
 start.  The runs here are not watched: the engine :data:`ENGINE` (:class:`WrittenOnceEngine`) writes the
 output notebook once, when the run ends, whether it succeeded or failed, and executes it as papermill's
 own engine does.  :func:`execution_options` gives both names for ``papermill.execute_notebook``.
