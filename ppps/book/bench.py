@@ -192,6 +192,44 @@ def measure_hard_layout(angles=HARD_LAYOUT) -> list[dict]:
     return rows
 
 
+#: The layouts at which the findings' per-layout computations are timed: the paper's, a skew one
+#: (a field of degree 6) and the U-shaped one (two parallel passive axes).
+FINDINGS_LAYOUTS = ((0, 120, -120), SYMBOLIC_LAYOUT, (0, 90, -90))
+
+
+def measure_findings() -> list[dict]:
+    """CPU seconds of what the findings beyond the paper compute: once for all layouts (the proofs of the
+    laws, the layout-plane theorem of the direct kinematics, the mechanism operations, the general aspect
+    identities), then for each of :data:`FINDINGS_LAYOUTS` (the canonical form and a turned copy's check,
+    the DKM structure, the aspects).  Each computation is made afresh, not read from a cache."""
+    import ppps
+    from ppps import aspects, dkm_structure, laws, mechanism, numberfield
+
+    def timed(step, layout, function):
+        start = numberfield.cpu_seconds()
+        function()
+        return {"step": step, "layout": layout, "cpu (s)": numberfield.cpu_seconds() - start, "target": 10}
+
+    general = [("laws: the tilt classes, the tilt formula, the Cardanic motion, the structure of det A",
+                lambda: (laws.tilt_class_laws.__wrapped__(),  # the tilt formula's derivation with it
+                         laws.cardanic_proof.__wrapped__.__wrapped__(), laws.det_A_structure.__wrapped__.__wrapped__())),
+               ("DKM structure: the layout-plane theorem", dkm_structure.layout_plane_theorem.__wrapped__.__wrapped__),
+               ("mechanisms: the operations' identities", mechanism.group_action_identities.__wrapped__.__wrapped__),
+               ("aspects: the identities for every layout", lambda: (aspects.general_uniqueness_identity.__wrapped__.__wrapped__(),
+                                                                    aspects.vertical_transversality.__wrapped__.__wrapped__()))]
+    rows = [timed(name, None, f) for name, f in general]
+    for angles in FINDINGS_LAYOUTS:
+        d = ppps.Design(leg_angles_deg=angles)
+        turned = ppps.Design(leg_angles_deg=[a + 15 for a in angles])
+        rows.append(timed("mechanism: canonical form and the check of a turned copy", list(angles),
+                          lambda: (mechanism.canonical_design(d), mechanism.same_mechanism(d, turned))))
+        rows.append(timed("DKM structure: factors and Galois group of each kept joint", list(angles),
+                          lambda: dkm_structure.dkm_structure(d)))
+        rows.append(timed("aspects: count, home modes, borders, reachability", list(angles),
+                          lambda: aspects._aspects.__wrapped__(d, aspects.GRID_RESOLUTION, 200, 0)))
+    return rows
+
+
 def measure_solver(n_grid: int = 200) -> dict:
     import numpy as np
 
@@ -265,6 +303,10 @@ def markdown(results: dict) -> str:
         value = (f"past the budget after {_fmt(row['cpu (s)'])} (the chapter goes on without it)" if row["over budget"]
                  else _fmt(row["cpu (s)"]))
         lines.append(f"| legs {legs} (field of degree 12): {row['step']}, CPU (s) | {value} | ≤ {row['budget (s)']} |")
+    for row in results.get("findings", []):
+        where = (" at legs " + ", ".join(f"{a}°" for a in row["layout"]).replace("-", "−")) if row["layout"] else \
+            " (once, for every layout)"
+        lines.append(f"| {row['step']}{where}, CPU (s) | {_fmt(row['cpu (s)'])} | ≤ {row['target']} |")
     s = results.get("solver")
     if s:
         lines.append(f"| vectorized DKM, {s['points']} points (s) | {_fmt(s['vectorized (s)'])} | |")
@@ -286,6 +328,8 @@ def main(argv=None) -> int:
     results["symbolic"] = measure_symbolic()
     print("symbolic steps at the hardest layout, in CPU time ...", flush=True)
     results["hard layout"] = measure_hard_layout()
+    print("the findings beyond the paper, in CPU time ...", flush=True)
+    results["findings"] = measure_findings()
     print("direct-kinematics solver ...", flush=True)
     results["solver"] = measure_solver()
     table = markdown(results)
