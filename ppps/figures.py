@@ -269,12 +269,29 @@ def _plan_view(ax, design, poses, axes_lines, circles, highlight=None, extra=Non
     ax.set_ylabel("$y$")
 
 
+def _facing(pose) -> str:
+    """How the platform of ``pose`` faces, in words, from the z component R33 of its normal (Figure 1's faces up).
+
+    Examples
+    --------
+    >>> _facing({"q1": 0, "q2": 1, "q3": 0, "q4": 0}), _facing({"q1": 1, "q2": 0, "q3": 0, "q4": 0})
+    ('face down', 'face up')
+    """
+    q1, q4 = (float(pose[k]) for k in ("q1", "q4"))
+    r33 = 2 * q1 * q1 + 2 * q4 * q4 - 1
+    if abs(r33) < 1e-9:
+        return "vertical"
+    side = "face down" if r33 < 0 else "face up"
+    return side if abs(abs(r33) - 1) < 1e-9 else f"tilted, {side}"
+
+
 def cardanic_figure(design: Design, poses, axes_lines, circles, *, home=None, circles_per_pose=None,
                     elev=28, azim=-62, columns=3):
     """Postures along a self-motion (Figure 2 for the paper's design): small multiples and a 3-D view.
 
     One plan-view panel per posture (that posture drawn strong, its vertices labelled, the
-    others faint), then a 3-D view of the robot at the first posture with the other postures
+    others faint), each titled with how its platform faces (face up as in Figure 1, face down, tilted
+    or vertical), then a 3-D view of the robot at the first posture with the other postures
     faint.
 
     Parameters
@@ -331,7 +348,7 @@ def cardanic_figure(design: Design, poses, axes_lines, circles, *, home=None, ci
             off = c[:2] - g
             off = off / (np.linalg.norm(off) or 1.0) * 0.16 * max(1.0, float(design.edge))
             ax.text(c[0] + off[0], c[1] + off[1], f"$C_{i}$", fontsize=10.5, ha="center", va="center")
-        ax.set_title(f"posture {j + 1}", fontsize=10.5, pad=2)
+        ax.set_title(f"posture {j + 1}, {_facing(poses[j])}", fontsize=10.5, pad=2)
         ax.set_aspect("equal")
         ax.set_xlim(lo[0], hi[0])
         ax.set_ylim(lo[1], hi[1])
@@ -373,7 +390,8 @@ def cardanic_figure(design: Design, poses, axes_lines, circles, *, home=None, ci
     ax3.yaxis.set_major_locator(MaxNLocator(5))
     ax3.set_zticks(np.round([zmid - 1.0, zmid, zmid + 1.0], 2))
     ax3.view_init(elev=elev, azim=azim)
-    ax3.set_title("the robot at posture 1 (other postures outlined)", fontsize=10.5)
+    ax3.set_title(f"the robot at posture 1, platform {_facing(poses[0])} (other postures outlined)" if poses else
+                  "the robot", fontsize=10.5)
     fig.legend(handles=handles, loc="lower center", ncol=3, frameon=False, fontsize=9.5, bbox_to_anchor=(0.5, 0.0))
     fig.subplots_adjust(left=0.07, right=0.98, top=0.97, bottom=0.07)
     return fig
