@@ -1266,6 +1266,6 @@ def _home_finding(r: Aspects) -> Finding:
         scope="one design, legs at " + ", ".join(_angle(a) for a in d.leg_angles_deg) + f", edge {d.edge}",
         standing="proved",
         method=(r"exact signs of $R_{33}$ and $\det\mathbf A$ at $q = (1, 0, 0, 0)$ and at the assembly modes; a "
-                r"self-motion borders the two aspects with the sign of its tilt $R_{33}$ (all four if its $R_{33}$ is "
+                r"self-motion borders the two aspects with the sign of its $R_{33}$ (all four if its $R_{33}$ is "
                 r"zero); a path inside an aspect reaches every point of its closure"),
         function="ppps.aspects.aspects", checks=tuple(samp))

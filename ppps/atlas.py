@@ -566,8 +566,8 @@ def symmetry_findings(designs) -> list:
                  "which map every layout onto itself (and each symmetry named here composed with that half-turn), "
                  "the designs have these symmetries of their own: " + "; ".join(parts) + "."
                  + (" A symmetry that turns the platform's frame over ($\\chi = -1$) maps the design's self-motions "
-                    "to its own self-motions with the tilt $R_{33}$ changed to $-R_{33}$; the map's formula gives one "
-                    f"tilt per layout, so $R_{{33}} = 0$: the self-motions of {_and(forced)} are vertical." if forced else ""))
+                    "to its own self-motions with $R_{33}$ changed to $-R_{33}$; the map's formula gives one "
+                    f"value of $R_{{33}}$ per layout, so $R_{{33}} = 0$: the self-motions of {_and(forced)} are vertical." if forced else ""))
     return [Finding(
         id="mechanism-design-symmetries", statement=statement, scope="the given designs", standing="proved",
         method=("every operation of the group taking a design to itself, found exactly from its leg angles "

@@ -1196,7 +1196,7 @@ def mechanism_findings(designs, seed: int = 0, n: int = 20, step_deg: float = 5.
             "renumbering, or by a half-turn about a median for a swap of two legs) and scaling give the same robot: "
             f"for {'all' if ident['holds'] else 'only some'} of the {ident['cases']} combinations of the discrete "
             "operations the mapped poses and joint values satisfy the image's constraint equations (12)-(17), and "
-            "the tilt becomes $R'_{33} = \\chi R_{33}$, with $\\chi = -1$ for an odd renumbering (a swap of two "
+            "$R_{33}$ becomes $R'_{33} = \\chi R_{33}$, with $\\chi = -1$ for an odd renumbering (a swap of two "
             "legs) or for the upside-down turn, and $\\chi = 1$ for both together or neither."),
         scope=_SCOPE_ALL, standing="proved",
         method=("symbolic identity with the leg directions, the edge, the scale and the turn of the base as symbols "
@@ -1235,7 +1235,7 @@ def mechanism_findings(designs, seed: int = 0, n: int = 20, step_deg: float = 5.
     out.append(Finding(
         id="mechanism-tilt-sign",
         statement=(
-            "The tilt of the self-motions has the sign of the legs' orientation: "
+            "The $R_{33}$ of the self-motions has the sign of the legs' orientation: "
             "$|K_2|^2 - |K_1|^2 = -2\\sqrt{3}\\, e^2 \\lambda_1 \\lambda_2 \\lambda_3$, so $R_{33} < 0$ (the platform "
             "turned over) exactly when the directions of the passive axes modulo 180° turn clockwise in the order of "
             "the legs, $R_{33} > 0$ exactly when they turn counterclockwise and $R_{33} = 0$ exactly when two axes are "
