@@ -3,8 +3,8 @@
 The HTML in ``_build/html`` is served on 127.0.0.1 and opened in headless Chromium (Debian's
 package, driven by Playwright).  Any request to another host is aborted and counted as a failure,
 so these tests also prove that the book works offline.  Each page is loaded once, at 1280 px, and
-narrowed to 800 px after the checks made at 1280; a screenshot of each page from its top at each width is saved under
-``_build/screenshots/`` for a human to look at.
+narrowed to 800 px after the checks made at 1280; a screenshot of the top of each page (:data:`SHOT_HEIGHT`) at each
+width is saved under ``_build/screenshots/`` for a human to look at.
 """
 from __future__ import annotations
 
@@ -186,9 +186,11 @@ _OVERFLOWING = """() => {
 _MATH_SOURCES = "() => document.querySelectorAll('.math, .MathJax_Preview, span.math, div.math').length"
 
 
-#: A screenshot's height at most: every chapter whole (the tallest is under 28 000 px at 1280 px), the
-#: generated index and the API page (over 250 000 px) from their top.
-SHOT_HEIGHT = 30_000
+#: A screenshot's height at most: the top of each page, about four screens (the page's opening, its
+#: summary of results, the first figures).  A whole chapter (up to 28 000 px at 1280 px) would take most
+#: of the test's time to paint and encode, twice per page; the checks above read every element of the
+#: whole page, not the screenshot.
+SHOT_HEIGHT = 4_000
 
 
 def _screenshot(page, stem: str) -> Path:

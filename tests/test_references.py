@@ -144,12 +144,16 @@ def test_the_list_of_references_is_in_the_order_of_the_authors_names(built_book)
     assert sorted(entries, key=position.get) == expected, [rendered[position[k]][:40] for k in expected]
 
 
+#: A citation link of the text and its label (the link's content up to its end).
+_CITATION_LINK = re.compile(r'<a [^>]*href="(?:[^"]*/)?references\.html#[^"]*"[^>]*>(.*?)</a>', re.S)
+
+
 def test_no_citation_in_the_text_says_and_others(built_book):
     """A work whose co-authors could not be checked is cited as "Caro et al., 2012", not "Caro and others"."""
     bad = {}
     for page in HTML.glob("**/*.html"):
-        soup = BeautifulSoup(page.read_text(encoding="utf-8"), "html.parser")
-        labels = [a.get_text(" ") for a in soup.find_all("a", href=re.compile(r"(^|/)references\.html#"))]
+        labels = [re.sub(r"<[^>]+>", "", m.group(1)) for m in _CITATION_LINK.finditer(page.read_text(encoding="utf-8"))]
         if any("and others" in label for label in labels):
             bad[page.name] = [label for label in labels if "and others" in label]
     assert not bad, bad
+    assert _CITATION_LINK.search((HTML / "cite.html").read_text(encoding="utf-8")), "no citation link found on cite.html"

@@ -524,7 +524,7 @@ def surface_count_sentence(names, types) -> str:
 
     Examples
     --------
-    >>> surface_count_sentence(["\\Sigma_1"], ["an ellipsoid"])[:24]
+    >>> surface_count_sentence(["S_1"], ["an ellipsoid"])[:24]
     'This run has 1 surface: '
     """
     return f"This run has {plural(len(names), 'surface')}: " + surface_types(names, types, bold=True) + "."
