@@ -155,8 +155,9 @@ def summary(records, n_mechanisms: int, sym: dict, step_deg: float, on_home, mot
             f"{design_names(yes)} only.\n")
 
 
-#: The atlas's sentences where it has no turned copy, or no layout with two edges.
+#: The atlas's sentence where no design is a turned copy of another.
 NO_TURNED = "No design of this atlas is a turned copy of another."
+#: The atlas's sentence where no layout appears with two edges.
 NO_TWO_EDGES = "No layout of this atlas appears with two edges."
 
 

@@ -729,8 +729,9 @@ def home_fibre_shown(fibre, pieces) -> list:
 POSITION_FREE = Markdown("None of them involves $x, y, z$.")
 #: In place of the elimination without the unit norm when the one with it did not finish.
 NO_NORM_NOT_COMPUTED = Markdown("Not computed: the elimination with the unit norm did not finish within its budget.")
-#: Before the pieces of a zero set, and of the intersection with the surfaces (chapter 4).
+#: Before the pieces of the zero set without the unit norm.
 PIECES_INTRO = Markdown("Its zero set, piece by piece:")
+#: Before the pieces of the intersection of the self-motion orientations with the singularity surfaces.
 INTERSECTION_PIECES = Markdown("Pieces of the intersection:")
 #: The paper's home fibre (its page only), once checked: a curve, with the home posture an isolated point.
 HOME_ISOLATED = Markdown("The fibre is one-dimensional, but the home posture itself is an isolated point of it: what "
