@@ -10,11 +10,11 @@ def test_the_table_lists_the_hard_layout_and_the_findings_steps():
                          "over budget": True, "budget (s)": 30, "layout": [0, 95, -125]}],
         "findings": [{"step": "aspects: count, home modes, borders, reachability", "layout": [0, 100, -130],
                       "cpu (s)": 2.5, "target": 10},
-                     {"step": "DKM structure: the layout-plane theorem", "layout": None, "cpu (s)": 4.0, "target": 10}],
+                     {"step": "DKM structure: the layout-plane theorem", "layout": None, "cpu (s)": 4.0, "target": None}],
     }
     rows = bench.markdown(results).splitlines()
     assert any("0°, 95°, −125°" in r and "past the budget after 30.2" in r for r in rows), rows
     assert any("aspects: count" in r and "at legs 0°, 100°, −130°" in r and "| 2.5 |" in r and "≤ 10" in r
                for r in rows), rows
-    assert any("layout-plane theorem (once, for every layout)" in r for r in rows), rows
+    assert any("layout-plane theorem (once, for every layout)" in r and r.endswith("| 4 |  |") for r in rows), rows
 

@@ -205,10 +205,11 @@ def measure_findings() -> list[dict]:
     import ppps
     from ppps import aspects, dkm_structure, laws, mechanism, numberfield
 
-    def timed(step, layout, function):
+    def timed(step, layout, function):  # the target (10 s) is for a computation made once per layout
         start = numberfield.cpu_seconds()
         function()
-        return {"step": step, "layout": layout, "cpu (s)": numberfield.cpu_seconds() - start, "target": 10}
+        return {"step": step, "layout": layout, "cpu (s)": numberfield.cpu_seconds() - start,
+                "target": 10 if layout else None}
 
     general = [("laws: the tilt classes, the tilt formula, the Cardanic motion, the structure of det A",
                 lambda: (laws.tilt_class_laws.__wrapped__(),  # the tilt formula's derivation with it
@@ -306,7 +307,8 @@ def markdown(results: dict) -> str:
     for row in results.get("findings", []):
         where = (" at legs " + ", ".join(f"{a}°" for a in row["layout"]).replace("-", "−")) if row["layout"] else \
             " (once, for every layout)"
-        lines.append(f"| {row['step']}{where}, CPU (s) | {_fmt(row['cpu (s)'])} | ≤ {row['target']} |")
+        target = f"≤ {row['target']}" if row["target"] else ""
+        lines.append(f"| {row['step']}{where}, CPU (s) | {_fmt(row['cpu (s)'])} | {target} |")
     s = results.get("solver")
     if s:
         lines.append(f"| vectorized DKM, {s['points']} points (s) | {_fmt(s['vectorized (s)'])} | |")
