@@ -82,6 +82,8 @@ MATH_PATTERNS = {
     "0 = 0": re.compile(r"(?:^|[,&{(]|\\ |\\\\)\s*0\s*=\s*0\s*(?:$|[,.}\\])"),
     # a cofactor of one written out, "= (1) g_3" or "\left(1\right) g_{3}"
     "cofactor 1": re.compile(r"(?:\\left)?\(\s*1\s*(?:\\right)?\)\s*(?:\\,\s*)?[a-zA-Z\\]"),
+    # a subscript of two digits without braces ("R_33"), which sets only the first digit low
+    "unbraced subscript": re.compile(r"_\d\d"),
 }
 #: name -> pattern, on a block's text with its mathematics kept as LaTeX (a value and its name may sit in
 #: two formulas): a quantity that vanishes printed as a small value, "largest σ_min = 5.5 × 10⁻¹⁶".
@@ -236,6 +238,7 @@ def _page(body: str) -> str:
     ("<p>turn the base by -15°, reverse the passive axis</p>", "hyphen as minus sign"),
     ("<p>Factor <span class='math'>\\(f_1\\)</span> gives <span class='math'>\\(\\Sigma_1\\)</span>:</p>", "dangling colon"),
     ("<p><span class='math'>\\(p_6 = \\left(1\\right) g_{3}\\)</span></p>", "cofactor 1 in math"),
+    ("<p>It changes the sign of <span class='math'>\\(R_33\\)</span>.</p>", "unbraced subscript in math"),
     ("<li>direction (1, 0, 0); <span class='math'>\\(|\\mathbf A\\mathbf t| = 7.9 \\times 10^{-17}\\)</span>.</li>",
      "numerical zero as a value (text and math)"),
 ])

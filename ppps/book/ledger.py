@@ -459,7 +459,7 @@ def reproducibility_markdown(runs) -> str:
               "* - run", "  - parameters", "  - seconds"]
     for row in _run_table(runs, sidecars):
         role = {"paper": "paper", "atlas": "atlas"}.get(row["role"], f"variant {row['variant']}")
-        cells = [f"`{k}={json.dumps(v)}`" for k, v in row["parameters"].items()] or ["defaults"]
+        cells = [f"`{k}={json.dumps(v, ensure_ascii=False)}`" for k, v in row["parameters"].items()] or ["defaults"]
         lines += [f"* - {{doc}}`{row['run']}`", "", f"    {role}, template `{row['template']}`",
                   "  - " + " \\\n    ".join(cells)]
         lines += [f"  - {row['seconds'] if row['seconds'] is not None else '—'}"]

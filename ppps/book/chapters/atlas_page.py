@@ -69,7 +69,7 @@ def domain_sentence(sym: dict, classes: dict, step_deg: float, n_checked: int) -
             f"{counted(len(classes['horizontal']), 'mechanism')} with horizontal self-motions ($|R_{{33}}| = 1$; gaps "
             f"{horizontal}), {counted(len(classes['vertical']), 'mechanism')} with vertical ones ($R_{{33}} = 0$) and "
             f"{counted(len(classes['tilted']), 'mechanism')} with tilted ones ({{ref}}`why <atlas-laws>`). At each of "
-            f"the {number_word(n_checked)} named layouts the map's value equals the $R_{33}$ found on that design's own "
+            f"the {number_word(n_checked)} named layouts the map's value equals the $R_{{33}}$ found on that design's own "
             "page, and the domain's value at its canonical point equals its $|R_{33}|$.")
 
 

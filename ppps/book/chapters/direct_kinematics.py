@@ -21,8 +21,8 @@ __all__ = ["design_sentence", "distance_text", "quartic_text", "equal_heights_te
            "printed_elsewhere", "conditions_sentence", "NO_ANIMATION"]
 
 #: the tilt branches of the self-motion components in words
-BRANCH = {"flipped": "flipped horizontal platforms ($R_{33}=-1$)", "upright": "upright horizontal platforms ($R_{33}=1$)",
-          "tilted": "tilted platforms", "vertical": "vertical platforms ($R_{33}=0$)", "any tilt": "any tilt",
+BRANCH = {"flipped": "flipped horizontal platforms with $R_{33}=-1$", "upright": "upright horizontal platforms with $R_{33}=1$",
+          "tilted": "tilted platforms", "vertical": "vertical platforms with $R_{33}=0$", "any tilt": "any tilt",
           "no real tilt": "no real tilt"}
 
 
@@ -91,7 +91,7 @@ def quartic_text(P, lead, K) -> str:
     n_terms = [len(sp.Add.make_args(sp.expand(c))) for c in coeffs]
     lead_vars = ", ".join(sp.latex(v) for v in sorted(coeffs[0].free_symbols - {K.generator}, key=str))
     return (f"Degree of $D$ in $\\rho_{{1x}}$: {P.degree()}; terms per coefficient (highest degree first): "
-            f"{', '.join(map(str, n_terms))}, {sum(n_terms)} in all. The leading coefficient depends only on "
+            f"{', '.join(map(str, n_terms))} ({sum(n_terms)} in all). The leading coefficient depends only on "
             f"${lead_vars}$ and is " + tex_or_size(lead, 400) + ".")
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ppps import typeset
-from ppps.book.atlas_records import shown_value
+from ppps.book.atlas_records import number_word, shown_value
 
 __all__ = ["ORIGIN_REMARK", "design_sentence", "long_equation", "printed_for_delta", "base_radius_sentence",
            "leg_point_label", "leg_point_reason", "edges_latex", "rotation_sentence", "non_unit_sentence",
@@ -162,7 +162,8 @@ def summary(print_applies: bool, constraint_rows, design, largest_residual: floa
         constants = sorted({f"${sp.latex(c.constant)}$" for _, c in constraint_rows if c.verdict == "up to normalisation"})
         text = ("This run is the paper's design, so the model is compared with the paper's Section 2.1. The leg "
                 "origins, leg frames, platform triangle and rotation matrix match the printed ones term by term. "
-                f"{sum(c.verdict == 'exact' for _, c in constraint_rows)} of the six constraint equations are printed "
+                f"{number_word(sum(c.verdict == 'exact' for _, c in constraint_rows)).capitalize()} of the six "
+                "constraint equations are printed "
                 "exactly as derived; " + " and ".join(f"Eq. ({n})" for n, c in constraint_rows if c.verdict != "exact")
                 + " are printed multiplied by " + ", ".join(constants) + ", which is the same equation. ")
     else:
@@ -172,7 +173,7 @@ def summary(print_applies: bool, constraint_rows, design, largest_residual: floa
     passive = _passive_values(joints)
     return text + ("For every design the rotation matrix is a rotation only for unit quaternions, and the sign rule "
                    "$q_1 \\ge 0$ leaves the half-turns ($q_1 = 0$) doubly represented; the placement is rigid (squared "
-                   f"edges ${sp.latex(design.edge**2)}$ modulo the unit norm) and the inverse kinematics satisfy the "
+                   f"edges ${sp.latex(design.edge**2)}$ modulo the unit norm) and the inverse kinematics satisfies the "
                    f"constraint equations to ${typeset.sci(largest_residual)}$. At the home pose "
                    + ("every actuated joint is zero" if not nonzero else f"{len(nonzero)} of the six actuated joints are not zero")
                    + (", and every passive joint equals $" + passive[0] + "$." if len(passive) == 1 else ".")

@@ -119,7 +119,7 @@ def mechanism_sentence(mech, canon_r33: float, real_r33: list) -> str:
     text = (f"The gaps are {gaps_text(mech)}. The operation *{op.describe()}* takes this design to the canonical one, "
             f"legs at {degree_list(mech.canonical.leg_angles_deg)} degrees with edge 1. ")
     if real_r33:
-        text += (f"It {'keeps' if op.chi == 1 else 'changes'} the sign of $R_{33}$: its sign $\\chi = {op.chi}$ "
+        text += (f"It {'keeps' if op.chi == 1 else 'changes'} the sign of $R_{{33}}$: its sign $\\chi = {op.chi}$ "
                  "($\\chi = 1$ when an operation keeps the platform's frame the right way up, $-1$ when it turns it "
                  f"over) multiplies $R_{{33}}$, and the canonical design's real self-motions have "
                  f"$R_{{33}} = {shown_value(canon_r33)}$, this design's ${shown_value(real_r33[0])}$. Only "
