@@ -86,3 +86,11 @@ def test_a_regenerated_figure_with_a_slip_is_graded_holds_with_a_remark():
     with pytest.raises(ValueError, match="holds with a remark"):
         record.verdict("fig-4", "regenerated", anchor="som-figure", reason="Redrawn.",
                        remark="The caption says workspace.")
+
+
+def test_a_remark_is_recorded_as_a_sentence_with_its_full_stop():
+    from ppps.book import record
+    record.verdict("fig-4", "holds with a remark", anchor="som-figure", reason="Redrawn.",
+                   remark="The caption says workspace (for the isolated points)")
+    assert record.RECORDS[-1]["remark"] == "The caption says workspace (for the isolated points).", record.RECORDS[-1]
+    record.RECORDS.pop()

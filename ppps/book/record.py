@@ -271,6 +271,8 @@ def verdict(item_id: str, verdict: str, *, reason: str | None = None, evidence=N
     if verdict == "regenerated" and remark:
         raise ValueError("a regenerated figure whose caption or text has a slip is graded 'holds with a remark' "
                          "(the definition of 'regenerated'); give that verdict with the remark")
+    if remark and not remark.rstrip().endswith((".", "!", "?")):  # a remark is a sentence, with its full stop
+        remark = remark.rstrip() + "."
     rec = _jsonable({
         "item": it.id, "verdict": verdict, "constant": None if constant is None else str(constant),
         "derived": derived, "reason": reason, "remark": remark, "anchor": anchor, "evidence": evidence or {},
