@@ -17,7 +17,7 @@ __all__ = ["degree_list", "opening", "design_line", "home_sentence", "component_
            "constants_sentence", "motion_sentence", "gaps_text", "mechanism_sentence", "det_A_formulas",
            "singularity_sentence", "aspects_sentence", "border_sentence", "sharing_sentence",
            "det_check_sentence", "canonical_check_sentence", "aspects_check_sentence", "group_name",
-           "rotation_sentence", "summary", "components_in_all"]
+           "rotation_sentence", "summary", "components_in_all", "borders_text"]
 
 
 def degree_list(angles) -> str:
@@ -163,12 +163,34 @@ def aspects_sentence(asp) -> str:
             + "; ".join(f"{a.index}: ${a.latex()}$ ({a.side})" for a in asp.aspects) + ".")
 
 
-def border_sentence(s_) -> str:
-    """Which aspects a self-motion borders, and from which assembly it is reached."""
-    return (f"Self-motion {s_.component} ($R_{{33}} = {shown_value(s_.r33)}$) borders aspects {', '.join(map(str, s_.borders))}: "
-            + ("those where the platform faces down, so it is reached without crossing a singularity only from an "
-               "assembly with the platform facing down." if s_.side < 0 else
-               "those where the platform faces up." if s_.side > 0 else "all four, since its platform stands vertical."))
+def border_sentence(s_, same=()) -> str:
+    """Which aspects a self-motion borders (and the self-motions ``same`` with it), and from which assembly
+    it is reached: one sentence for self-motions that share their tilt and their aspects."""
+    numbers = [s_.component] + [o.component for o in same]
+    who = (f"Self-motion {numbers[0]}" if len(numbers) == 1 else
+           "Self-motions " + ", ".join(map(str, numbers[:-1])) + f" and {numbers[-1]}")
+    verb = "borders" if len(numbers) == 1 else "border"
+    its = "its platform stands" if len(numbers) == 1 else "their platforms stand"
+    return (f"{who} ($R_{{33}} = {shown_value(s_.r33)}$) {verb} aspects {', '.join(map(str, s_.borders))}: "
+            + ("those where the platform faces down, so " + ("it is" if len(numbers) == 1 else "they are")
+               + " reached without crossing a singularity only from an assembly with the platform facing down."
+               if s_.side < 0 else "those where the platform faces up." if s_.side > 0 else f"all four, since {its} vertical."))
+
+
+def borders_text(self_motions) -> str:
+    """:func:`border_sentence` for each group of self-motions with the same tilt and the same aspects.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace as M
+    >>> m = [M(component=1, r33=-0.5, borders=(3, 4), side=-1), M(component=2, r33=-0.5, borders=(3, 4), side=-1)]
+    >>> borders_text(m)[:55]
+    'Self-motions 1 and 2 ($R_{33} = -0.5$) border aspects 3'
+    """
+    groups = {}
+    for s_ in self_motions:
+        groups.setdefault((shown_value(s_.r33), tuple(s_.borders), s_.side), []).append(s_)
+    return " ".join(border_sentence(g[0], g[1:]) for g in groups.values())
 
 
 def sharing_sentence(asp) -> str:
