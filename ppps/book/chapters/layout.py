@@ -185,7 +185,7 @@ def borders_text(self_motions) -> str:
     >>> from types import SimpleNamespace as M
     >>> m = [M(component=1, r33=-0.5, borders=(3, 4), side=-1), M(component=2, r33=-0.5, borders=(3, 4), side=-1)]
     >>> borders_text(m)[:55]
-    'Self-motions 1 and 2 ($R_{33} = -0.5$) border aspects 3'
+    'Self-motions 1 and 2 ($R_{33} = −0.5$) border aspects 3'
     """
     groups = {}
     for s_ in self_motions:
