@@ -18,7 +18,7 @@ __all__ = ["design_sentence", "distance_text", "quartic_text", "equal_heights_te
            "quartic_failures", "component_failures", "home_failures", "perturbation_failures", "map_failures",
            "distance_failures", "height_failures", "motion_failures", "components_markdown", "fig2_text", "map_panels",
            "page_checks", "exact_family_text", "perturbation_directions", "design_name", "roots_text", "math_block", "cardanic_read_off", "exact_family_intro",
-           "printed_elsewhere", "conditions_sentence", "NO_ANIMATION"]
+           "printed_elsewhere", "conditions_sentence", "NO_ANIMATION", "epsilon_tex"]
 
 #: the tilt branches of the self-motion components in words
 BRANCH = {"flipped": "flipped horizontal platforms with $R_{33}=-1$", "upright": "upright horizontal platforms with $R_{33}=1$",
@@ -381,11 +381,24 @@ def cardanic_read_off(exact: dict) -> str:
                "So it is not exactly a Cardanic motion with $r=e/\\sqrt3$."))
 
 
+def epsilon_tex(x: float) -> str:
+    """A step ε of the perturbation study as LaTeX, always as a power of ten (the study's steps are spaced
+    evenly in its logarithm, so 0.00316 and 3.16e-4 are written alike).
+
+    Examples
+    --------
+    >>> epsilon_tex(0.1), epsilon_tex(0.00316227766)
+    ('10^{-1}', '3.2 \\\\times 10^{-3}')
+    """
+    m, e = f"{float(x):.1e}".split("e")
+    return f"10^{{{int(e)}}}" if m == "1.0" else f"{m} \\times 10^{{{int(e)}}}"
+
+
 def perturbation_table(label: str, recs: list, real_roots):
     """The table of one direction of the perturbation study (:func:`ppps.dkm.perturbation_study`): every ε
     of the study, so that the text (:func:`perturbation_text`) and the table cite the same values."""
     from ppps.book.record import table
-    rows = [f"| {scientific(r['eps'], 0)} | {'self-motion + ' if r['positive_dimensional'] else ''}{r['count']} | "
+    rows = [f"| ${epsilon_tex(r['eps'])}$ | {'self-motion + ' if r['positive_dimensional'] else ''}{r['count']} | "
             f"{real_roots(r)} | {scientific(max(r['conditions'])) if r['conditions'] else '–'} | "
             f"{scientific(np.abs(r['coefficients']).max())} |" for r in recs]
     return table(f"The direct kinematics as the inputs leave the self-motion in the direction {label}: assembly modes, "
@@ -404,7 +417,7 @@ def _direction_text(label: str, recs: list) -> str:
                 f" the largest condition number grows from {scientific(lo)} to {scientific(hi)}")
     else:
         txt += " no isolated mode is found"
-    return txt + (f"; the tolerance-based test reports a self-motion for $\\varepsilon\\le {typeset.sci(flagged, 0)}$ "
+    return txt + (f"; the tolerance-based test reports a self-motion for $\\varepsilon\\le {epsilon_tex(flagged)}$ "
                   "although the exact solution set is finite there." if flagged is not None else
                   "; at none of the sampled $\\varepsilon>0$ does the solver report a self-motion.")
 
