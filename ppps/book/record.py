@@ -210,7 +210,8 @@ def verdict_box(record: dict) -> str:
              f"**Why:** {_escape_markdown(readable(reason_line(record)))}", ""]
     remark = record.get("remark")
     if remark and readable(reason_line(record)).rstrip(".") != readable(remark).strip().rstrip("."):
-        lines += [f"**Remark:** {_escape_markdown(readable(remark))}", ""]
+        label = "Slip" if record["verdict"] == "holds with a remark" else "Remark"  # as the ledger names it
+        lines += [f"**{label}:** {_escape_markdown(readable(remark))}", ""]
     lines += [f"{{ref}}`See its row in the verification ledger <{ledger_label(it.id)}>`", ":::"]
     return "\n".join(lines)
 
