@@ -455,7 +455,8 @@ def reproducibility_markdown(runs) -> str:
               "execution time of the notebook when it was last executed. The paper's runs give the verdicts",
               "of the ledger; a variant runs the templates for another design; the atlas runs one profile per design",
               "and then the page that compares them.", "",
-              "```{list-table}", ":header-rows: 1", ":widths: 40 48 12", ":class: ppps-runs", "",
+              "```{list-table} Every run of the build: its page, role and template, its parameters, and how long its "
+              "notebook took to execute", ":header-rows: 1", ":widths: 40 48 12", ":class: ppps-runs", "",
               "* - run", "  - parameters", "  - seconds"]
     for row in _run_table(runs, sidecars):
         role = {"paper": "paper", "atlas": "atlas"}.get(row["role"], f"variant {row['variant']}")
