@@ -270,19 +270,21 @@ def _plan_view(ax, design, poses, axes_lines, circles, highlight=None, extra=Non
 
 
 def _facing(pose) -> str:
-    """How the platform of ``pose`` faces, in words, from the z component R33 of its normal (Figure 1's faces up).
+    """How the platform of ``pose`` faces, in words (Figure 1's faces up), from its R33 and the classes of
+    :func:`ppps.atlas.tilt_class`.
 
     Examples
     --------
     >>> _facing({"q1": 0, "q2": 1, "q3": 0, "q4": 0}), _facing({"q1": 1, "q2": 0, "q3": 0, "q4": 0})
     ('face down', 'face up')
     """
+    from .atlas import tilt_class
+
     q1, q4 = (float(pose[k]) for k in ("q1", "q4"))
     r33 = 2 * q1 * q1 + 2 * q4 * q4 - 1
-    if abs(r33) < 1e-9:
-        return "vertical"
+    kind = tilt_class(r33)
     side = "face down" if r33 < 0 else "face up"
-    return side if abs(abs(r33) - 1) < 1e-9 else f"tilted, {side}"
+    return {"vertical": "vertical", "tilted": f"tilted, {side}"}.get(kind, side)
 
 
 def cardanic_figure(design: Design, poses, axes_lines, circles, *, home=None, circles_per_pose=None,

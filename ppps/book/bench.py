@@ -264,6 +264,13 @@ def _escape_cell(text: str) -> str:
     return text.replace("|", "\\|").replace("\n", " ")
 
 
+def _legs(angles) -> str:
+    """``0°, 95°, −125°``: a layout's leg angles for the table."""
+    from ppps.typeset import signed
+
+    return ", ".join(f"{signed(a)}°" for a in angles)
+
+
 def markdown(results: dict) -> str:
     lines = ["| measure | value | target |", "|---|---|---|"]
     b = results.get("builds", {})
@@ -300,13 +307,12 @@ def markdown(results: dict) -> str:
         lines.append(f"| {row['step']}: first engine (s) / flint (s) / ratio | {_fmt(row['sympy (s)'])} / "
                      f"{_fmt(row['flint (s)'])} / {_fmt(row['ratio sympy/flint'])} | ≤ {row.get('target', 10)} |")
     for row in results.get("hard layout", []):
-        legs = ", ".join(f"{a}°" for a in row["layout"]).replace("-", "−")
+        legs = _legs(row["layout"])
         value = (f"past the budget after {_fmt(row['cpu (s)'])} (the chapter goes on without it)" if row["over budget"]
                  else _fmt(row["cpu (s)"]))
         lines.append(f"| legs {legs} (field of degree 12): {row['step']}, CPU (s) | {value} | ≤ {row['budget (s)']} |")
     for row in results.get("findings", []):
-        where = (" at legs " + ", ".join(f"{a}°" for a in row["layout"]).replace("-", "−")) if row["layout"] else \
-            " (once, for every layout)"
+        where = f" at legs {_legs(row['layout'])}" if row["layout"] else " (once, for every layout)"
         target = f"≤ {row['target']}" if row["target"] else ""
         lines.append(f"| {row['step']}{where}, CPU (s) | {_fmt(row['cpu (s)'])} | {target} |")
     s = results.get("solver")
