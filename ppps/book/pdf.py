@@ -132,11 +132,14 @@ _PREPARE = r"""(facts) => {
   // width in the first, so that setting the numbers moves nothing)
   const line = (id, label) => `<a href="#${id}"><span class="ppps-toc-text">${esc(label)}</span>` +
                               `<span class="ppps-toc-page" data-target="${id}">000</span></a>`;
-  // each section of the contents has an id of its own (singlehtml repeats section ids across pages, e.g.
-  // every chapter's "overview": a repeat is renamed), which the contents link and the printing's destinations name
+  // each contents line links its heading itself, not the heading's section: a section can begin at the foot of
+  // one page while its heading is carried to the next (with the text it must stay beside), and the printing's
+  // destination is where the linked element begins.  Every heading gets an id of its own (singlehtml repeats
+  // section ids across pages, e.g. every chapter's "overview"), which the printing's destinations name.
+  // A heading the print style hides (the opening page's title) has no place of its own: its section is linked.
   let n = 0;
-  const target = h => { const sec = h.closest('section');
-                        if (document.getElementById(sec.id) !== sec) sec.id = `ppps-toc-${++n}`; return sec.id; };
+  const target = h => { const el = h.getClientRects().length ? h : h.closest('section');
+                        if (!el.id || document.getElementById(el.id) !== el) el.id = `ppps-toc-${++n}`; return el.id; };
   let toc = '';
   kept.forEach((sec, k) => {
     const h = heading(sec);
