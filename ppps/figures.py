@@ -386,7 +386,7 @@ def cardanic_figure(design: Design, poses, axes_lines, circles, *, home=None, ci
     ax3.set_xlabel("$x$", labelpad=-4)
     ax3.set_ylabel("$y$", labelpad=-4)
     ax3.set_zlabel("$z$", labelpad=-6)
-    ax3.tick_params(labelsize=8.5, pad=0)
+    ax3.tick_params(labelsize=9.5, pad=0)
     from matplotlib.ticker import MaxNLocator
     ax3.xaxis.set_major_locator(MaxNLocator(5))
     ax3.yaxis.set_major_locator(MaxNLocator(5))
@@ -473,7 +473,7 @@ def perturbation_figure(studies):
         (eps > 0 only).  Three panels: number of real modes, largest condition number
         of the actuated Jacobian, and the real parts of the DKM polynomial's roots in rho_1x.
     """
-    fig, axs = plt.subplots(3, 1, figsize=(7.0, 8.6), sharex=True)
+    fig, axs = plt.subplots(3, 1, figsize=(7.0, 9.4), sharex=True)
     markers = ["o", "s", "^", "D"]
     for k, (label, recs) in enumerate(studies.items()):
         eps = np.array([r["eps"] for r in recs])
@@ -501,8 +501,10 @@ def perturbation_figure(studies):
     axs[2].set_xlabel(r"distance $\varepsilon$ from the self-motion conditions")
     for ax in axs:
         ax.grid(True, which="major", alpha=0.3)
-    axs[0].legend(fontsize=7.5, loc="lower left", ncol=1, framealpha=0.9)
-    fig.tight_layout()
+    # the legend above the panels, in the figure's text size (inside the top panel it would cover its points)
+    handles, labels = axs[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="upper center", ncol=1, frameon=False, fontsize=10, bbox_to_anchor=(0.5, 1.0))
+    fig.tight_layout(rect=(0, 0, 1, 1 - 1.0 / 9.4))
     return fig
 
 
@@ -570,8 +572,9 @@ def self_motion_locus_figure(curves, points, surfaces, *, elev=22, azim=-58):
     ----------
     curves : list of (label, array of shape (n, 3))
         Sampled curves of the locus (e.g. the circle), in (q2, q3, q4).
-    points : list of (label, (q2, q3, q4))
-        Isolated points of the locus.
+    points : list of (label, (q2, q3, q4)) or (label, list of (q2, q3, q4))
+        Isolated orientations of the locus: a point, or the points of one orientation (on the unit sphere, q and
+        -q are one rotation: ``ppps.orientations.orientations_modulo_sign``), drawn with one marker and one label.
     surfaces : list of (label, SymPy polynomial in q2, q3, q4)
         The singularity surfaces (numeric coefficients), drawn inside the unit ball.
 
@@ -635,19 +638,19 @@ def self_motion_locus_figure(curves, points, surfaces, *, elev=22, azim=-58):
         sec.scatter(cut[:, 0], cut[:, 2], s=70, color=COLORS["accent"], zorder=10)
         handles.append(Line2D([], [], color=COLORS["accent"], linewidth=3.0, marker="o", label=label))
     markers = ["s", "D", "^", "v", "P"]
-    for k, (label, p) in enumerate(points):
-        p = np.asarray(p, dtype=float)
+    for k, (label, group) in enumerate(points):
         m = markers[k % len(markers)]
-        ax.scatter(*p, s=45, color="black", marker=m, depthshade=False, zorder=11)
-        if abs(p[1]) < 1e-9:
-            sec.scatter(p[0], p[2], s=45, color="black", marker=m, zorder=11)
+        for p in np.asarray(group, dtype=float).reshape(-1, 3):
+            ax.scatter(*p, s=45, color="black", marker=m, depthshade=False, zorder=11)
+            if abs(p[1]) < 1e-9:
+                sec.scatter(p[0], p[2], s=45, color="black", marker=m, zorder=11)
         handles.append(Line2D([], [], color="black", marker=m, linestyle="none", label=label))
     ax.set_xlabel("$q_2$", labelpad=-6)
     ax.set_ylabel("$q_3$", labelpad=-6)
     ax.set_zlabel("$q_4$", labelpad=-6)
     for setter in (ax.set_xticks, ax.set_yticks, ax.set_zticks):
         setter([-1, 0, 1])
-    ax.tick_params(pad=-2, labelsize=8)
+    ax.tick_params(pad=-2, labelsize=9)
     ax.set_box_aspect((1, 1, 1))
     ax.view_init(elev=elev, azim=azim)
     ax.set_title("quaternion ball ($q_1 \\geq 0$)", fontsize=10)
@@ -658,7 +661,7 @@ def self_motion_locus_figure(curves, points, surfaces, *, elev=22, azim=-58):
     sec.set_ylabel("$q_4$")
     sec.set_title("section $q_3 = 0$", fontsize=10)
     sec.grid(True, linewidth=0.3, alpha=0.5)
-    fig.legend(handles=handles, loc="lower center", ncol=2, frameon=False, fontsize=8.5)
+    fig.legend(handles=handles, loc="lower center", ncol=2, frameon=False, fontsize=9.5)
     fig.subplots_adjust(left=0.0, right=0.98, bottom=0.27, top=0.94, wspace=0.3)
     return fig
 

@@ -59,7 +59,7 @@ __all__ = [
     "groebner_timed", "timed", "eliminate", "available_engines", "lift_sqrt3",
     "Certificate", "membership_certificate", "lift_certificate", "IdealComparison", "compare_ideals",
     "basis_properties", "generating_subsets", "dimension", "split_by_factors", "Component", "components", "vanishes_on", "curve_meets",
-    "components_over_field", "numeric_points", "in_ideal_singular",
+    "opposite_quaternion_pairs", "components_over_field", "numeric_points", "in_ideal_singular",
     "lift_to_quaternion", "rotation_of", "sphere",
     "gradients_parallel", "curve_tangent_in_surface", "surfaces_along_curve", "fibre", "poses_on_fibre",
 ]
@@ -819,6 +819,42 @@ def components(basis, gens, order: str = "lex") -> list:
             pts = tuple(tuple(s.get(g, g) for g in gens) for s in sols)
         out.append(Component(p, gens, dim, pts))
     out.sort(key=lambda c: (-c.dimension, [str(e) for e in c.exprs]))
+    return out
+
+
+def opposite_quaternion_pairs(pieces, gens=None) -> list:
+    """Pair the pieces of a zero set in pose coordinates that are one set of poses: ``q`` and ``-q`` are one
+    rotation, so a piece and its image under ``q -> -q`` (the position kept) describe the same poses.
+
+    Parameters
+    ----------
+    pieces : list of Component
+        Irreducible pieces (:func:`components`) whose generators hold the quaternion ``q1, ..., q4``.
+
+    Returns
+    -------
+    list of tuples
+        In the pieces' order, ``(piece, mate)`` for a piece whose image is another piece of the list (the mate is
+        not listed again), and ``(piece, None)`` for a piece that is its own image or has none.
+
+    Examples
+    --------
+    >>> x = S.x
+    >>> up, down = (components([x - 1, S.q1, S.q2, S.q3, S.q4 - s], [x, *S.quaternion]) for s in (1, -1))
+    >>> [(a.exprs, b.exprs if b else None) for a, b in opposite_quaternion_pairs(up + down)]
+    [((x - 1, q1, q2, q3, q4 - 1), (x - 1, q1, q2, q3, q4 + 1))]
+    """
+    flip = {q: -q for q in S.quaternion}
+    listed, out = set(), []
+    for i, p in enumerate(pieces):
+        if i in listed:
+            continue
+        image = sp.groebner([sp.expand(e.xreplace(flip)) for e in p.exprs], *p.gens, order="lex")
+        mate = next((j for j, r in enumerate(pieces) if j != i and j not in listed and r.gens == p.gens
+                     and set(r.exprs) == set(image.exprs)), None)
+        if mate is not None:
+            listed.add(mate)
+        out.append((p, pieces[mate] if mate is not None else None))
     return out
 
 

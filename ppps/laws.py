@@ -369,10 +369,10 @@ def tilt_derivation() -> Derivation:
         ok &= sp.expand(G.equations[2 * i] - (S.rho[i + 1]["y"] - (G.n[i][0] * C[0] + G.n[i][1] * C[1]))) == 0
     steps.append(_step(
         "the horizontal actuator of each leg",
-        r"The $y$ equation of leg $i$ (Eqs. (12), (14), (16)) says that the plan view of $C_i$ lies on the "
+        r"The $y$ equation of leg $i$ (Eqs. (12), (14), (16)) says that the plan view of $\mathbf C_i$ lies on the "
         r"passive axis $n_i \cdot p = \rho_{iy}$; in complex form, with $p = x + \mathrm{i}y$ and "
         r"$\nu_i = -s_i + \mathrm{i} c_i = \mathrm{i} \mathrm{e}^{\mathrm{i}\theta_i}$:",
-        r"\rho_{iy} - n_i \cdot C_i = \rho_{iy} - \operatorname{Re}\big(\bar\nu_i(\mu v_i + \eta \bar v_i + p)\big)",
+        r"\rho_{iy} - n_i \cdot \mathbf C_i = \rho_{iy} - \operatorname{Re}\big(\bar\nu_i(\mu v_i + \eta \bar v_i + p)\big)",
         ok, "expansion; reduction modulo $|q|^2 = 1$"))
 
     # 3. lambda
@@ -392,7 +392,7 @@ def tilt_derivation() -> Derivation:
         r"The weighted sum is $d - \operatorname{Re}(K_1 \bar\mu + K_2 \bar\eta)$ with "
         r"$d = \sum \lambda_i \rho_{iy}$, $K_1 = \sum \lambda_i \nu_i \bar v_i$ and "
         r"$K_2 = \sum \lambda_i \nu_i v_i$: constants of the layout.",
-        r"\sum_i \lambda_i\,(\rho_{iy} - n_i \cdot C_i) = d - \operatorname{Re}\big(K_1 \bar\mu + K_2 \bar\eta\big)",
+        r"\sum_i \lambda_i\,(\rho_{iy} - n_i \cdot \mathbf C_i) = d - \operatorname{Re}\big(K_1 \bar\mu + K_2 \bar\eta\big)",
         _zero(E - expected, quaternion=True), "reduction modulo $|q|^2 = 1$"))
 
     # 5. the heights
@@ -888,7 +888,7 @@ def _vertical_class_law() -> ClassLaw:
         r"line. The pole of the plan-view motion lies on the normals to that line at both vertices "
         r"(:func:`cardanic_proof`); two normals to one line meet only when they coincide, so the two vertices "
         r"have the same plan view: the platform's edge between them stays vertical.",
-        r"\lambda_i = 0 \implies C_j - C_k \parallel e_z", card.holds, "the pole step of :func:`cardanic_proof`"))
+        r"\lambda_i = 0 \implies \mathbf C_j - \mathbf C_k \parallel e_z", card.holds, "the pole step of :func:`cardanic_proof`"))
     lines = tuple(line for line, layout in _vertical_lines() if layout)
     meaning = (r"Two of the passive axes are parallel: two legs point in opposite directions. The self-motions "
                r"then have a vertical platform whose edge between those two legs' vertices is vertical.")
@@ -1253,8 +1253,8 @@ def cardanic_proof() -> Derivation:
              for i, c in enumerate(R * p + sp.Matrix(S.position) for p in G.points))
     steps.append(_step(
         "each vertex slides on its axis",
-        r"The locked joint $\rho_{iy}$ keeps the plan view of $C_i$ on the line $n_i \cdot p = \rho_{iy}$ of "
-        r"direction $u_i$ (Eqs. (12), (14), (16)).", r"n_i \cdot C_i = \rho_{iy}", ok, "expansion"))
+        r"The locked joint $\rho_{iy}$ keeps the plan view of $\mathbf C_i$ on the line $n_i \cdot p = \rho_{iy}$ of "
+        r"direction $u_i$ (Eqs. (12), (14), (16)).", r"n_i \cdot \mathbf C_i = \rho_{iy}", ok, "expansion"))
     c2, c3 = G.cos[1:]
     s2, s3 = G.sin[1:]
     one = {G.cos[0]: 1, G.sin[0]: 0}
@@ -1281,8 +1281,8 @@ def cardanic_proof() -> Derivation:
     ok = (aD * uj - bD * uk - D * w).applyfunc(sp.expand) == sp.zeros(2, 1)
     steps.append(_step(
         "the two vertices",
-        r"Write the plan views of $C_j, C_k$ as $A = O + \sigma_j u_j$ and $B = O + \sigma_k u_k$. Since "
-        r"$A - B = \mathrm{Rot}(\varphi)\,\Delta$ with $\Delta$ the (constant) plan view of $C_j - C_k$ in the "
+        r"Write the plan views of $\mathbf C_j, \mathbf C_k$ as $A = O + \sigma_j u_j$ and $B = O + \sigma_k u_k$. Since "
+        r"$A - B = \mathrm{Rot}(\varphi)\,\Delta$ with $\Delta$ the (constant) plan view of $\mathbf C_j - \mathbf C_k$ in the "
         r"moving plane, $\sigma_j$ and $\sigma_k$ are fixed by $\varphi$:",
         r"\begin{gathered}\sigma_j = \frac{(\mathrm{Rot}(\varphi)\Delta) \times u_k}{S_{jk}}, \quad \sigma_k = "
         r"\frac{(\mathrm{Rot}(\varphi)\Delta) \times u_j}{S_{jk}},\\ \sigma_j u_j - \sigma_k u_k = "
@@ -1310,7 +1310,7 @@ def cardanic_proof() -> Derivation:
         ok, "reduction modulo the circle relations"))
     steps.append(_step(
         "a true motion",
-        r"$\varphi$ is not constant along a self-motion (else $C_j, C_k$ would translate along $u_j$ and $u_k$ by one "
+        r"$\varphi$ is not constant along a self-motion (else $\mathbf C_j, \mathbf C_k$ would translate along $u_j$ and $u_k$ by one "
         r"vector, zero since $S_{jk} \neq 0$), and $\Delta \neq 0$: else $\Xi = 0$, the motion would be a rotation about "
         r"$O$, and the third vertex, on a circle about $O$ and on a line, would stay at $O$ with the other two, "
         r"which no triangle does.", r"\Xi = 0 \implies |X(\varphi) - O| = |X' - M'|",

@@ -312,7 +312,8 @@ def self_motion_locus_view(curves, points, surfaces, *, resolution=40, title=Non
     """The self-motion orientations in (q2, q3, q4) with the singularity surfaces (the paper's Figure 4), to turn.
 
     Same arguments as :func:`ppps.figures.self_motion_locus_figure`: ``curves`` a list of (label,
-    array (n, 3)) with NaN rows between pieces, ``points`` a list of (label, (q2, q3, q4)),
+    array (n, 3)) with NaN rows between pieces, ``points`` a list of (label, (q2, q3, q4)) or (label, list of
+    points of one orientation),
     ``surfaces`` a list of (label, polynomial in q2, q3, q4 with numeric coefficients), sampled by
     :func:`ppps.singularity.surface_mesh`.
 
@@ -341,9 +342,9 @@ def self_motion_locus_view(curves, points, surfaces, *, resolution=40, title=Non
         traces.append(go.Scatter3d(x=x, y=y, z=z, mode="lines", name=plain_label(label), hoverinfo="name",
                                    line=dict(color=ACCENT, width=7)))
     symbols = ["square", "diamond", "cross", "circle", "x"]
-    for k, (label, p) in enumerate(points):
-        p = np.asarray(p, dtype=float)
-        traces.append(go.Scatter3d(x=[p[0]], y=[p[1]], z=[p[2]], mode="markers", name=plain_label(label),
+    for k, (label, group) in enumerate(points):  # a point, or the points of one orientation (q and -q), one trace
+        p = np.asarray(group, dtype=float).reshape(-1, 3)
+        traces.append(go.Scatter3d(x=p[:, 0], y=p[:, 1], z=p[:, 2], mode="markers", name=plain_label(label),
                                    hoverinfo="name", marker=dict(size=5, color="black", symbol=symbols[k % len(symbols)])))
     fig = go.Figure(data=traces)
     fig.update_layout(scene=_quaternion_scene())

@@ -123,7 +123,10 @@ def test_wording_follows_the_counts():
     assert W.norm_shown(None, None, None) == []
     assert "$g_{4}$, $g_{5}$" in W.norm_shown(object(), [4, 5], 2)[0].data
     assert "adds nothing" in W.norm_shown(object(), [], None)[0].data
-    assert W.point_label((0, 0, -1.0), True) is None and W.point_label((0, 0, -1.0), False).startswith("isolated")
+    # one orientation, as its two points q and -q: one label, the paper's on its page, with the sign on others
+    assert W.point_label([(0, 0, 1.0), (0, 0, -1.0)], True) == "half-turn about $z$: $(0, 0, \\pm 1)$"
+    assert W.point_label([(0, 0, 1.0), (0, 0, -1.0)], False) == "isolated $\\pm(0.000, 0.000, 1.000)$"
+    assert W.point_label([(0.5, 0, 0)], True).startswith("isolated $(0.500")
     text = W.tangency_list({0: ["lies on it", "misses it"]}, {0: True}, {(0, 0): True}).data
     assert "surface 1: lies on it, and along it that surface touches the unit sphere" in text
     assert "surface 2: misses it." in text

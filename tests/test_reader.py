@@ -84,6 +84,11 @@ MATH_PATTERNS = {
     "cofactor 1": re.compile(r"(?:\\left)?\(\s*1\s*(?:\\right)?\)\s*(?:\\,\s*)?[a-zA-Z\\]"),
     # a subscript of two digits without braces ("R_33"), which sets only the first digit low
     "unbraced subscript": re.compile(r"_\d\d"),
+    # a point of the robot in italic, where the notation page sets points bold ("$A_i$" for $\mathbf A_i$); C with
+    # a digit is left out, as C_2 and C_4 also name Galois groups
+    "point in italic": re.compile(r"(?<!mathbf )(?<!mathbf\{)(?<![\\\w{}])(?:[ACV]_i|[AV]_\{?[1-3]\}?)(?![\w{}])"),
+    # a first power written with its exponent ("\rho_{1x}^{1}")
+    "exponent one": re.compile(r"\^(?:\{1\}|1(?![\d./]))"),
 }
 #: name -> pattern, on a block's text with its mathematics kept as LaTeX (a value and its name may sit in
 #: two formulas): a quantity that vanishes printed as a small value, "largest σ_min = 5.5 × 10⁻¹⁶".
@@ -239,6 +244,8 @@ def _page(body: str) -> str:
     ("<p>Factor <span class='math'>\\(f_1\\)</span> gives <span class='math'>\\(\\Sigma_1\\)</span>:</p>", "dangling colon"),
     ("<p><span class='math'>\\(p_6 = \\left(1\\right) g_{3}\\)</span></p>", "cofactor 1 in math"),
     ("<p>It changes the sign of <span class='math'>\\(R_33\\)</span>.</p>", "unbraced subscript in math"),
+    ("<p>the leg origin <span class='math'>\\(A_i\\)</span></p>", "point in italic in math"),
+    ("<p>the cofactor of <span class='math'>\\(\\rho_{1x}^{1}\\)</span></p>", "exponent one in math"),
     ("<li>direction (1, 0, 0); <span class='math'>\\(|\\mathbf A\\mathbf t| = 7.9 \\times 10^{-17}\\)</span>.</li>",
      "numerical zero as a value (text and math)"),
 ])
@@ -262,6 +269,8 @@ def test_the_scanner_finds_program_output(body, expected):
     "<p>Four components, two of them real; two components, one of them real; one component, which is real.</p>",
     "<p>a tilt of −0.05 and 0.0001, radius 1.0154, ratio 2 to six decimals; x = 1/√3 and √(x + 1)</p>",
     "<p><span class='math'>\\(1.5 \\times 10^{-27}\\)</span></p>",
+    "<p><span class='math'>\\(\\mathbf A_i,\\ \\mathbf{C}_{1},\\ \\mathbf V_{2},\\ x^{12},\\ x^{1/2}\\)</span>; the Galois group "
+    "<span class='math'>\\(C_2\\)</span> or <span class='math'>\\(A_4\\)</span></p>",
     "<p><span class='math'>\\(K_1\\bar\\eta_0 = 0,\\ \\sigma_{\\min} = 10^{-16},\\ x_{1} - 0.05 = 0,\\ \\xi_{+}\\)</span></p>",
     "<p><span class='math'>\\(\\begin{aligned} 0 &= \\rho_{1z} \\end{aligned}\\)</span></p>",
     "<li><span class='math'>\\(\\sigma_{\\min}\\)</span> is zero to working precision, at most "

@@ -112,7 +112,7 @@ def test_every_box_links_the_setup_once_and_does_not_repeat_it(built_book):
 def reader_venv(reader_environment, chapter_box, setup_block, served, tools):
     """The reader's venv: the appendix's setup commands, with the served environment.txt and the served wheel."""
     folder, script = reader_environment
-    setup = setup_block.strip().splitlines()
+    setup = rerun.logical_lines(setup_block)
     assert setup == [rerun.shell(c) for c in rerun.setup_commands()], setup
     assert script.splitlines() == setup[:2], "the environment was made by other commands than the appendix's"
     assert fetch(f"{served}/environment.txt") == (folder / "environment.txt").read_bytes(), \
@@ -181,10 +181,10 @@ def test_a_chapter_reruns_from_the_unpacked_archive_alone(reader_venv, built_arc
     assert (top / package.wheel_name()).read_bytes() == fetch(f"{served}/{package.wheel_name()}")
     (top / rerun.VENV).symlink_to(reader_venv, target_is_directory=True)
     found = blocks(chapter_box)
-    cd, page = found["archive"].strip().splitlines()
+    cd, page = rerun.logical_lines(found["archive"])
     assert cd == f"cd {rerun.SOURCE}" and page.endswith(f"--only {CHAPTER} --no-html"), found["archive"]
     variant = found["variant"].strip()
-    args = shlex.split(variant)
+    args = shlex.split(" ".join(rerun.logical_lines(variant)))
     name = args[args.index("--variant") + 1]
     assert args[args.index("--set") + 1] == "seed=7", args
     proc = run_shell(f"{cd}\n{variant}", top, tools)
@@ -270,7 +270,7 @@ def test_every_printed_command_is_valid_shell(built_book, built_archive):
         for text in printed_commands(page.read_text(encoding="utf-8")):
             seen.setdefault(page.name, []).append(text)
             problem = _bash_n(text)
-            for line in text.splitlines():
+            for line in rerun.logical_lines(text):
                 try:
                     shlex.split(line, comments=True)
                 except ValueError as exc:
@@ -307,8 +307,9 @@ def test_the_printed_arguments_are_the_parameters_meant(built_book):
     for run in plan:
         found = blocks(rerun_box((HTML / f"{run.output}.html").read_text(encoding="utf-8")))
         env, argv = rerun.papermill_command(run)
-        assert shlex.split(found["page"].strip()) == [f"{k}={v}" for k, v in env.items()] + argv, run.output
-        archive = found["archive"].strip().splitlines()
+        assert shlex.split(" ".join(rerun.logical_lines(found["page"]))) == [f"{k}={v}" for k, v in env.items()] + argv, \
+            run.output
+        archive = rerun.logical_lines(found["archive"])
         args = shlex.split(archive[1])
         assert args == rerun.driver_command(run, plan), run.output
         values = {}

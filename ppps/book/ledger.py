@@ -496,17 +496,17 @@ def _rerunning_lines(runs) -> list[str]:
              "", "Set up the folder of the downloads, or the unpacked archive, once: with Python 3.11 (and Debian's "
              "`singular` package, which some computations use), create a virtual environment, install the pinned "
              "packages, then ppps from the wheel. The folder then serves every page:",
-             "", "```{code-block} bash", ":class: ppps-rerun-setup", ""] + [rerun.shell(c) for c in rerun.setup_commands()] + ["```", "",
+             "", "```{code-block} bash", ":class: ppps-rerun-setup", ""] + [rerun.shell(c, width=rerun.COMMAND_WIDTH) for c in rerun.setup_commands()] + ["```", "",
              f"Then, in the folder of the downloads, papermill executes a page's template with its parameters file and, "
              f"here, one parameter changed (the page {{doc}}`{first.output}` with another seed); its verdicts are written "
              f"to `{env[rerun.RECORD_FILE]}`:", "",
-             "```bash", rerun.shell(argv, env), "```", "",
+             "```bash", rerun.shell(argv, env, rerun.COMMAND_WIDTH), "```", "",
              f"In the unpacked archive, its folder `{rerun.SOURCE}/` holds the study's sources, where the build driver "
              "executes a page again, or a chapter for another design (a variant, listed under *Variants*), or the "
              "whole book:", "",
-             "```bash", rerun.shell(["cd", rerun.SOURCE]), rerun.shell(rerun.driver_command(first, runs))]
+             "```bash", rerun.shell(["cd", rerun.SOURCE]), rerun.shell(rerun.driver_command(first, runs), width=rerun.COMMAND_WIDTH)]
     if variant:
-        lines.append(rerun.shell(variant))
+        lines.append(rerun.shell(variant, width=rerun.COMMAND_WIDTH))
     lines += [rerun.shell([f"../{rerun.VENV}/bin/python", "-m", "ppps.book"]), "```", "",
               "Every run's parameters are checked by `ppps.book.params.validate`; a bad value stops the run with one "
               "line naming the parameter and what it accepts.", ""]

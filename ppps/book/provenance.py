@@ -343,7 +343,7 @@ def _rerun_box(app, docname: str, source: Path) -> nodes.container | None:
     else:
         written = [" with its records in ", nodes.literal("", env[rerun.RECORD_FILE])]
     details += _paragraph("There, execute the page as published, into ", nodes.literal("", argv[2]), *written, ":")
-    details += _commands([rerun.shell(argv, env)], "page")
+    details += _commands([rerun.shell(argv, env, rerun.COMMAND_WIDTH)], "page")
     if run.atlas == "summary":
         details += _paragraph("This page reads the records of the design pages: rerun them first in the same folder "
                               "(each one's command writes its ", nodes.literal("", "atlas-NAME.profile.json"), ").")
@@ -353,7 +353,7 @@ def _rerun_box(app, docname: str, source: Path) -> nodes.container | None:
             "To change a parameter, add ", nodes.literal("", "-p NAME VALUE"), " (a number), ",
             nodes.literal("", "-r NAME TEXT"), " (a text) or ", nodes.literal("", "-y 'NAME: [A, B, C]'"),
             " (a list) after the parameters file; for example, with another seed of the random test points:")
-        details += _commands([rerun.shell(argv, env)], "example")
+        details += _commands([rerun.shell(argv, env, rerun.COMMAND_WIDTH)], "example")
     details += _paragraph("The parameters of this page, as ", nodes.literal("", "ppps.book.params"), " defines them "
                           "(a value it does not accept stops the run with one line naming the parameter):")
     details += _table(["parameter", "this page", "meaning", "type", "accepted values"], rerun.parameter_rows(run),
@@ -364,14 +364,14 @@ def _rerun_box(app, docname: str, source: Path) -> nodes.container | None:
         nodes.literal("", rerun.SOURCE + "/"), " holds the study's sources, where the build driver executes this page; "
         "with ", nodes.literal("", "--no-html"), " it only executes, without it it also rebuilds the book, which needs "
         "every page executed first (", nodes.literal("", f"../{rerun.VENV}/bin/python -m ppps.book"), "):")
-    details += _commands([rerun.shell(["cd", rerun.SOURCE]), rerun.shell(rerun.driver_command(run, runs))], "archive")
+    details += _commands([rerun.shell(["cd", rerun.SOURCE]), rerun.shell(rerun.driver_command(run, runs), width=rerun.COMMAND_WIDTH)], "archive")
     variant = rerun.variant_example(run, runs)
     if variant:
         details += _paragraph(
             "With ", nodes.literal("", "--variant NAME --set KEY=VALUE"), " (values in YAML, a list quoted: ",
             nodes.literal("", rerun.shell(["--set", "leg_angles_deg=[0, 90, -90]"])), ") the driver executes the "
             "chapter for another design and lists it under Variants; for example, with another seed:")
-        details += _commands([rerun.shell(variant)], "variant")
+        details += _commands([rerun.shell(variant, width=rerun.COMMAND_WIDTH)], "variant")
     elif run.atlas:
         details += _paragraph(
             "The atlas has no variants: a design is added to it as an entry of ",

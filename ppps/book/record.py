@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 
 from ..paper import VERDICTS, item
 
@@ -78,7 +79,7 @@ def readable(text: str) -> str:
     >>> readable("q2**2 + 3*sqrt(3)/4 = 0 is reduced: False; ['p_1', 'p_2']")
     'q2² + 3·√3/4 = 0 is reduced: no; p_1, p_2'
     >>> readable("rho1y + rho2y != 0 within 2.4e-17, angles of 2pi/3, q1 >= 0")
-    '$\\rho_{1y}$ + $\\rho_{2y}$ ≠ 0 within 2.4 × 10⁻¹⁷, angles of 2π/3, $q_{1}$ ≥ 0'
+    '$\\rho_{1y} + \\rho_{2y} \\ne 0$ within 2.4 × 10⁻¹⁷, angles of 2π/3, $q_{1} \\ge 0$'
     >>> readable("det B never vanishes; C3 from the joints of leg 3, and $\\det A$ as printed")
     '$\\det\\mathbf{B}$ never vanishes; $\\mathbf{C}_{3}$ from the joints of leg 3, and $\\det A$ as printed'
     """
@@ -108,7 +109,23 @@ def readable(text: str) -> str:
         parts[k] = re.sub(r"\bq([1-4])\b", r"$q_{\1}$", parts[k])
         parts[k] = re.sub(r"\bdet ([A-Z])\b", r"$\\det\\mathbf{\1}$", parts[k])
         parts[k] = re.sub(r"\b([ACV])([1-3])\b", r"$\\mathbf{\1}_{\2}$", parts[k])
-    return "$".join(parts)
+    return _joined_math("$".join(parts))
+
+
+#: An operator between two formulas, or between a formula and a number, that joins them into one formula.
+_OPERATOR_TEX = {" ": "", "+": "+", "-": "-", "−": "-", "=": "=", "≠": r"\ne", "≤": r"\le", "≥": r"\ge", "·": r"\cdot"}
+_BETWEEN = re.compile(r"\$([^$]+)\$ ?([-+=≠≤≥·−]| ) ?\$([^$]+)\$")  # a space alone: a product, "q1 q4"
+_THEN_NUMBER = re.compile(r"\$([^$]+)\$ ?([=≠≤≥]) ?(\d+(?:\.\d+)?)(?![\w.×])")
+
+
+def _joined_math(text: str) -> str:
+    """Formulas that one operator joins made one formula: ``$a$ + $b$ = 0`` becomes ``$a + b = 0$`` (mathematics set
+    in pieces reads as words between symbols)."""
+    previous = None
+    while previous != text:
+        previous = text
+        text = _BETWEEN.sub(lambda m: f"${m.group(1)} {_OPERATOR_TEX[m.group(2)]} {m.group(3)}$".replace("  ", " "), text)
+    return _THEN_NUMBER.sub(lambda m: f"${m.group(1)} {_OPERATOR_TEX[m.group(2)]} {m.group(3)}$", text)
 
 
 #: What a reason line says when a chapter gave none and the remark gives no first clause.

@@ -23,6 +23,7 @@ PPPS_RECORD_FILE=b.records.json papermill a.ipynb b.ipynb -r description 'The pa
 from __future__ import annotations
 
 import json
+import re
 import shlex
 from pathlib import Path
 
@@ -36,7 +37,7 @@ from .record import RECORD_FILE_VARIABLE as RECORD_FILE
 __all__ = ["VENV", "PYTHON", "SOURCE", "SETUP_LABEL", "shell", "parameter_file_name", "parameter_file", "parameters_yaml",
            "write_parameter_files", "setup_commands", "papermill_command", "papermill_options", "example_change",
            "driver_command", "variant_example", "variant_command", "parameter_rows", "archive_name", "ARCHIVE",
-           "site_example", "archive_example", "write_examples"]
+           "site_example", "archive_example", "write_examples", "COMMAND_WIDTH", "logical_lines"]
 
 #: the virtual environment the reader creates, in the folder of the downloads or of the archive
 VENV = "venv"
@@ -50,10 +51,19 @@ SETUP_LABEL = "rerunning"
 PARAMETER_FILES = BOOK / "_generated" / "parameters"
 
 
-def shell(argv: list[str], env: dict | None = None) -> str:
-    """One line of shell: the variable assignments ``env``, then ``argv``, each argument quoted.
+#: The widest line of a command the book's pages show (the rerun box's column at 800 px): longer ones are broken
+#: between arguments (:func:`shell`); the archive's README and the terminal take them whole.
+COMMAND_WIDTH = 64
 
-    ``shlex.split`` of the line gives the assignments and ``argv`` back, whatever they hold.
+
+def shell(argv: list[str], env: dict | None = None, width: int | None = None) -> str:
+    """One command of shell: the variable assignments ``env``, then ``argv``, each argument quoted.
+
+    ``shlex.split`` of the line gives the assignments and ``argv`` back, whatever they hold.  With ``width``, a
+    command longer than that is broken between its arguments into lines of at most ``width`` characters where it
+    can, each ended by a backslash (the shell's line continuation) and the next indented; an option stays on the
+    line of its value.  A page shows its commands so, rather than letting the browser wrap them where it likes
+    (after a hyphen inside a file name).
 
     Examples
     --------
@@ -62,9 +72,40 @@ def shell(argv: list[str], env: dict | None = None) -> str:
     echo 'l'"'"'été' 'a "b"' '[0, 90, -90]'
     >>> shlex.split(line)
     ['echo', "l'été", 'a "b"', '[0, 90, -90]']
+    >>> print(shell(["papermill", "01-geometry.ipynb", "out.ipynb", "-k", "python3", "-p", "seed", "7"], width=34))
+    papermill 01-geometry.ipynb \\
+      out.ipynb -k python3 -p seed 7
     """
     assignments = [f"{k}={shlex.quote(str(v))}" for k, v in (env or {}).items()]
-    return " ".join(assignments + [shlex.quote(str(a)) for a in argv])
+    words = assignments + [shlex.quote(str(a)) for a in argv]
+    if width is None or len(" ".join(words)) <= width:
+        return " ".join(words)
+    units = []  # an option and the values that follow it are one unit
+    for w in words:
+        if units and units[-1][0].startswith("-") and not w.startswith("-") and len(units[-1]) < 3:
+            units[-1].append(w)
+        else:
+            units.append([w])
+    lines, current = [], ""
+    for unit in (" ".join(u) for u in units):
+        if current and len(current) + 1 + len(unit) > width - 2:
+            lines.append(current)
+            current = "  " + unit
+        else:
+            current = f"{current} {unit}" if current else unit
+    return " \\\n".join(lines + [current])
+
+
+def logical_lines(text: str) -> list[str]:
+    """The commands of a block of shell, each on one line: continuation lines (a backslash at the end) joined by
+    one space (:func:`shell` breaks a command between arguments only).
+
+    Examples
+    --------
+    >>> logical_lines("cd source\\npapermill a.ipynb \\\\\\n  b.ipynb -k python3")
+    ['cd source', 'papermill a.ipynb b.ipynb -k python3']
+    """
+    return [ln for ln in re.sub(r"\s*\\\n\s*", " ", text).splitlines() if ln.strip()]
 
 
 #: the archive's name without its version
@@ -237,15 +278,16 @@ def site_example(plan: list[Run]) -> list[str]:
     """The commands rerunning a page from the site's downloads (the first chapter with another seed)."""
     first = next(r for r in plan if r.paper)
     env, argv = papermill_command(first, example_change(first))
-    return [shell(c) for c in setup_commands()] + [shell(argv, env)]
+    return [shell(c, width=COMMAND_WIDTH) for c in setup_commands()] + [shell(argv, env, COMMAND_WIDTH)]
 
 
 def archive_example(plan: list[Run]) -> list[str]:
     """The commands rerunning a chapter from the unpacked archive (the first chapter with another seed)."""
     first = next(r for r in plan if r.paper)
     unpack = [PYTHON, "-m", "zipfile", "-e", f"{archive_name()}.zip", "."]
-    return ([shell(unpack), shell(["cd", archive_name()])] + [shell(c) for c in setup_commands()]
-            + [shell(["cd", SOURCE]), shell(variant_example(first, plan) or driver_command(first, plan))])
+    return ([shell(unpack, width=COMMAND_WIDTH), shell(["cd", archive_name()])]
+            + [shell(c, width=COMMAND_WIDTH) for c in setup_commands()]
+            + [shell(["cd", SOURCE]), shell(variant_example(first, plan) or driver_command(first, plan), width=COMMAND_WIDTH)])
 
 
 def variant_command(name: str, plan: list[Run], python: str = f"../{VENV}/bin/python") -> list[str]:
@@ -280,7 +322,7 @@ def write_examples(plan: list[Run]) -> None:
     """Write ``book/_generated/rerun-site.md``, ``rerun-archive.md`` and ``variants.md`` (bash blocks
     that the how-to-cite page and the introduction include), only when they changed."""
     names = list(dict.fromkeys(r.variant for r in plan if r.variant))
-    variants = [shell(variant_command(n, plan)) for n in names]
+    variants = [shell(variant_command(n, plan), width=COMMAND_WIDTH) for n in names]
     for name, lines in (("rerun-site.md", site_example(plan)), ("rerun-archive.md", archive_example(plan)),
                         ("variants.md", variants or ["# the book has no variant"])):
         path = BOOK / "_generated" / name

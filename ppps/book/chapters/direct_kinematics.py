@@ -365,7 +365,7 @@ def cardanic_text(exact: dict, c_t, s_t) -> str:
              math_block(r"|G-O|^2 = " + _theta_tex(geo["centre_radius2"], names) + r",\qquad |I-O|^2 = "
                         + _theta_tex(geo["fixed_centrode_radius2"], names) + r",\qquad |\mathbf R^T(I-\mathbf P)-\mathbf V_G|^2 = "
                         + _theta_tex(geo["moving_centrode_radius2"], names)),
-             "Every vertex stays on its axis: $n_i\\cdot(C_i-O)$ "
+             "Every vertex stays on its axis: $n_i\\cdot(\\mathbf C_i-O)$ "
              + ("vanishes for $i=1,2,3$." if geo["axis_offsets"] == [0, 0, 0] else "does not vanish.")]
     return "\n\n".join(parts)
 
@@ -413,8 +413,12 @@ def _direction_text(label: str, recs: list) -> str:
     txt = f"In the direction {label}"
     if finite:
         lo, hi = min(finite), max(finite)
-        txt += (f" the largest condition number stays near {scientific(hi)}" if hi < 1.5 * lo else
-                f" the largest condition number grows from {scientific(lo)} to {scientific(hi)}")
+        if scientific(lo) == scientific(hi):
+            txt += f" the largest condition number stays at {scientific(hi)}"
+        elif hi < 1.5 * lo:  # the bounds, as the table prints them
+            txt += f" the largest condition number stays between {scientific(lo)} and {scientific(hi)}"
+        else:
+            txt += f" the largest condition number grows from {scientific(lo)} to {scientific(hi)}"
     else:
         txt += " no isolated mode is found"
     return txt + (f"; the tolerance-based test reports a self-motion for $\\varepsilon\\le {epsilon_tex(flagged)}$ "
@@ -582,7 +586,8 @@ def eq19_display(comparison, cofactors) -> tuple:
     text = (f"Against the printed Eq. (19): **{comparison.verdict}**"
             + (f", printed $= {sp.latex(comparison.constant)}\\times$ derived" if comparison.constant not in (None, 1) else "")
             + ". The cofactors of $\\Sigma^2$, $\\Sigma=\\rho_{1y}+\\rho_{2y}+\\rho_{3y}$, are")
-    rows = [rf"&\text{{of }} \rho_{{1x}}^{{{2 - n}}}: && {sp.latex(c)}" if n < 2 else rf"&\text{{constant}}: && {sp.latex(c)}"
+    powers = {0: r"\rho_{1x}^{2}", 1: r"\rho_{1x}"}  # a first power is written without its exponent
+    rows = [rf"&\text{{of }} {powers[n]}: && {sp.latex(c)}" if n < 2 else rf"&\text{{constant}}: && {sp.latex(c)}"
             for n, c in enumerate(cofactors)]
     return Markdown(text), Math(r"\begin{aligned}" + r" \\ ".join(rows) + r"\end{aligned}")
 

@@ -15,11 +15,11 @@ from ppps.book.atlas_records import number_word, shown_value
 __all__ = ["ORIGIN_REMARK", "design_sentence", "long_equation", "printed_for_delta", "base_radius_sentence",
            "leg_point_label", "leg_point_reason", "edges_latex", "rotation_sentence", "non_unit_sentence",
            "double_cover_sentence", "constraint_note", "constraint_reason", "rigid_sentence", "home_sentence",
-           "home_reason", "check_pose_sentence", "check_pose_joints", "summary"]
+           "home_reason", "home_joints_tex", "check_pose_sentence", "check_pose_joints", "summary"]
 
 #: the remark of the verdicts on Eqs. (1)-(3), the leg origins
 ORIGIN_REMARK = ("The leg origins never enter Eqs. (4)–(17): the passive joint $\\rho_{ix}$ is measured along the leg "
-                 "frame's $x$ axis from the base centre, not from $A_i$; changing the base radius leaves the constraint, "
+                 "frame's $x$ axis from the base centre, not from $\\mathbf A_i$; changing the base radius leaves the constraint, "
                  "passive-joint and distance equations unchanged")
 
 
@@ -52,7 +52,7 @@ def base_radius_sentence(base_radius, other_radius) -> str:
     """What replacing the base radius left unchanged (said once the check passed)."""
     return (f"With the base radius ${sp.latex(base_radius)}$ replaced by ${sp.latex(other_radius)}$ the six "
             "constraint equations, the three passive-joint expressions and the three distance equations are "
-            "unchanged term by term: the $A_i$ only place the drawing's base, and $\\rho_{ix}$ is measured from "
+            "unchanged term by term: the $\\mathbf A_i$ only place the drawing's base, and $\\rho_{ix}$ is measured from "
             "the base centre.")
 
 
@@ -141,6 +141,27 @@ def home_reason(ok: bool) -> str:
             else "The caption's pose does not give all actuated joints zero.")
 
 
+def home_joints_tex(joints: dict) -> str:
+    r"""The joints at the home pose as one formula, from their computed values (``{"rho1x": ..., ...}``): the legs
+    written once with ``i`` where all three agree.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> home_joints_tex({f"rho{i}{a}": (1 / sp.sqrt(3) if a == "x" else 0) for i in (1, 2, 3) for a in "xyz"})
+    '\\rho_{iy} = \\rho_{iz} = 0,\\ \\rho_{ix} = \\frac{\\sqrt{3}}{3}'
+    """
+    import sympy as sp
+
+    def same(axis):
+        values = {sp.simplify(joints[f"rho{i}{axis}"]) for i in (1, 2, 3)}
+        return values.pop() if len(values) == 1 else None
+
+    if all(same(a) is not None for a in "xyz") and same("y") == same("z") == 0:
+        return rf"\rho_{{iy}} = \rho_{{iz}} = 0,\ \rho_{{ix}} = {sp.latex(same('x'))}"
+    return r",\ ".join(rf"\rho_{{{k[3:]}}} = {sp.latex(v)}" for k, v in joints.items())
+
+
 def check_pose_sentence(check_pose) -> str:
     """``At (x, y, z) = (...) and q = (...) the joints are:``.
 
@@ -177,6 +198,6 @@ def summary(print_applies: bool, constraint_rows, design, largest_residual: floa
                    f"constraint equations to ${typeset.sci(largest_residual)}$. At the home pose "
                    + ("every actuated joint is zero" if not nonzero else f"{len(nonzero)} of the six actuated joints are not zero")
                    + (", and every passive joint equals $" + passive[0] + "$." if len(passive) == 1 else ".")
-                   + " The leg origins $A_i$ enter none of the constraint equations (changing the base radius changes "
+                   + " The leg origins $\\mathbf A_i$ enter none of the constraint equations (changing the base radius changes "
                    "nothing): $\\rho_{ix}$ is measured from the base centre. The next chapter asks the converse "
                    "question: given the actuated joints, where can the platform be?")

@@ -25,7 +25,7 @@ __all__ = [
     "unit_circle_verdict", "intersection_sentence", "tangency_list", "surface_items",
     "tangential_verdict", "spreads_sentence", "fibre_table", "any_position_verdict", "figure_verdict",
     "point_label", "summary", "glance", "split_budget_sentence", "condition_residual_sentence",
-    "engines_sentence", "engines_skipped", "home_fibre_shown",
+    "engines_sentence", "engines_skipped", "home_fibre_shown", "orientation_name",
     "POSITION_FREE", "NO_NORM_NOT_COMPUTED", "PIECES_INTRO", "INTERSECTION_PIECES", "HOME_ISOLATED"]
 
 #: the names the reader sees for the computation's helper symbols: s is sqrt(3), X and Y the tilt
@@ -94,13 +94,18 @@ def basis_shown(tb, name: str, letter: str = "g") -> list:
 
 
 def pieces_math(pieces) -> Math:
-    """Each piece of a zero set on its own lines: its kind, then its equations (no ``0 = 0``)."""
+    """Each piece of a zero set on its own lines: its kind, then its equations (no ``0 = 0``).
+
+    An entry may also be a pair ``(piece, mate)`` of :func:`ppps.groebner.opposite_quaternion_pairs`: a piece
+    whose mate (its image under ``q -> -q``, the same poses) is said in its label, not shown again."""
     rows = []
-    for p in pieces:
+    for entry in pieces:
+        p, mate = entry if isinstance(entry, tuple) else (entry, None)
         factored = (sp.factor(sp.sympify(e).xreplace(READER_NAMES)) for e in p.exprs)
         eqs = [f"{sp.latex(f)} = 0" for f in factored if f != 0]
         chunks = [r",\ ".join(eqs[k:k + 3]) for k in range(0, len(eqs), 3)]
-        rows.append(rf"\text{{{p.kind}:}}\ & " + r"\\ & ".join(chunks))
+        label = rf"\text{{{p.kind}:}}" if mate is None else rf"\text{{{p.kind} (also }} -q\text{{):}}"
+        rows.append(rf"{label}\ & " + r"\\ & ".join(chunks))
     return Math(r"\begin{aligned}" + r"\\[4pt] ".join(rows) + r"\end{aligned}")
 
 
@@ -443,23 +448,57 @@ def square_sentence(circle_q, det_in_square: bool, square) -> Markdown:
                     "basis of " + basis_words(square).rstrip(".") + "): it vanishes to second order on the circle.")
 
 
-def singular_verdict(det_A, isolated, n_points: int, n_orientations: int, ellipsoid, cylinder):
-    """Record and show the verdict on the claim that the self-motion happens at singular configurations
-    (section 2.2); ``isolated`` are the lifted isolated pieces (with their points)."""
-    from ... import symbols as S
+def orientation_name(q) -> str:
+    """A rotation named from its unit quaternion ``(q1, q2, q3, q4)`` (exact): the identity, a half-turn about its
+    axis, or a turn by its angle about its axis.
 
+    Examples
+    --------
+    >>> orientation_name((1, 0, 0, 0)), orientation_name((0, 0, 0, -1)), orientation_name((0, 1, 0, 0))
+    ('the identity', 'the half-turn about $z$', 'the half-turn about $x$')
+    """
+    q1, axis = sp.nsimplify(q[0]), [sp.nsimplify(c) for c in q[1:]]
+    if all(c == 0 for c in axis):
+        return "the identity"
+    if any(c < 0 for c in axis if c != 0) and all(c <= 0 for c in axis):  # q and -q: the axis taken positive
+        q1, axis = -q1, [-c for c in axis]
+    named = {(1, 0, 0): "$x$", (0, 1, 0): "$y$", (0, 0, 1): "$z$"}
+    norm = sp.sqrt(sum(c**2 for c in axis))
+    key = tuple(sp.simplify(c / norm) for c in axis)
+    where = named.get(key, "$(" + ", ".join(sp.latex(c) for c in key) + ")$")
+    if q1 == 0:
+        return f"the half-turn about {where}"
+    return f"the turn by ${sp.latex(sp.deg(2 * sp.acos(q1)))}^\\circ$ about {where}"
+
+
+def singular_verdict(det_A, circle_q, isolated, n_points: int, n_orientations: int, ellipsoid, cylinder):
+    """Record and show the verdict on the claim that the self-motion happens at singular configurations
+    (section 2.2); ``circle_q`` is the self-motion circle lifted to the quaternion, ``isolated`` the lifted isolated
+    pieces (with their points).  Every formula of it is computed: the circle's ideal, the factors of det A that
+    vanish on it, the platform's tilt there, the names of the isolated orientations."""
+    from ... import groebner as gb, symbols as S
+
+    ideal = ", ".join(sp.latex(e) for e in circle_q.exprs)
+    vanishing = [f for f, _ in sp.factor_list(det_A, *S.quaternion)[1] if gb.vanishes_on(f, circle_q.exprs, S.quaternion)]
+    r33 = sp.expand(2 * S.q1**2 + 2 * S.q4**2 - 1)
+    _, r33_on = sp.reduced(r33, list(circle_q.exprs), *S.quaternion, order="lex")
+    tilt = (f"tilt ${sp.latex(sp.deg(sp.acos(r33_on)))}^\\circ$" if r33_on.is_number else "")
+    factors = (f"both factors ${sp.latex(vanishing[0])}$ and ${sp.latex(vanishing[1])}$ of $\\det\\mathbf A$ vanish there"
+               if len(vanishing) == 2 else
+               "the factor" + ("s " if len(vanishing) > 1 else " ") + ", ".join(f"${sp.latex(f)}$" for f in vanishing)
+               + " of $\\det\\mathbf A$ vanish" + ("" if len(vanishing) > 1 else "es") + " there")
+    names = list(dict.fromkeys(orientation_name(pt[:4]) for piece in isolated for pt in piece.points))
     return record.verdict(
         "claim-self-motion-singular", "exact", anchor="som-singularity",
         reason="$\\det\\mathbf A$ lies in the square of the ideal of the self-motion circle: every posture of the "
                "self-motion is a parallel singularity, to second order.",
-        derived=r"\det\mathbf{A} \in \langle q_1, q_4, q_2^2+q_3^2-1\rangle^2",
+        derived=rf"\det\mathbf{{A}} \in \langle {ideal}\rangle^2",
         remark="A precision, not a slip: every posture of the self-motion (orientation on the circle) is a parallel "
-               "singularity, and a double one: both factors $q_1 - q_4$ and $q_1 + q_4$ of $\\det\\mathbf A$ vanish there (tilt "
-               "$180^\\circ$, where $1 + \\cos\\beta$ has a double zero). The elimination also leaves "
-               f"{number_word(n_points)} isolated points of $(q_2, q_3, q_4)$, which are "
-               f"{number_word(n_orientations)} orientations (the identity and the half-turn about $z$, whose "
-               "points $(0, 0, \\pm 1)$ are $q$ and $-q$), with actuated values satisfying the self-motion "
-               "conditions; $\\det\\mathbf A$ does not vanish there, so those postures are isolated in their fibre.",
+               f"singularity, and a double one: {factors}" + (f" ({tilt})" if tilt else "") + ". The elimination also "
+               f"leaves {number_word(n_points)} isolated points of $(q_2, q_3, q_4)$, which are "
+               f"{number_word(n_orientations)} orientations (" + " and ".join(names) + "), with actuated values "
+               "satisfying the self-motion conditions; $\\det\\mathbf A$ does not vanish there, so those postures are "
+               "isolated in their fibre.",
         evidence={"det A on the lifted circle": "0 (in the square of its ideal)",
                   "det A at the isolated orientations": [sp.latex(det_A.subs(dict(zip(S.quaternion, pt))))
                                                          for piece in isolated for pt in piece.points],
@@ -468,12 +507,14 @@ def singular_verdict(det_A, isolated, n_points: int, n_orientations: int, ellips
 
 
 def unit_circle_verdict(inter_printed, inter_computed, pieces):
-    """Record and show the verdict on the claim that Eqs. (22) and (23) leave the unit circle."""
+    """Record and show the verdict on the claim that Eqs. (22) and (23) leave the unit circle (the one piece of
+    ``pieces``, its equations as computed)."""
+    piece = r",\ ".join(f"{sp.latex(sp.factor(e))} = 0" for e in pieces[0].exprs)
     return record.verdict(
         "claim-unit-circle", "exact", anchor="som-circle",
         reason="The printed and the computed systems give the same basis, whose zero set is one piece: "
-               "$q_4 = 0$, $q_2^2 + q_3^2 = 1$.",
-        derived=r"q_4 = 0,\ q_2^2 + q_3^2 = 1",
+               f"${piece}$.",
+        derived=piece,
         evidence={"intersection basis (printed)": r",\ ".join(sp.latex(e) for e in inter_printed.exprs),
                   "intersection basis (computed)": r",\ ".join(sp.latex(e) for e in inter_computed.exprs),
                   "pieces": ", ".join(p.kind for p in pieces)})
@@ -572,35 +613,38 @@ def any_position_verdict(on_pose, dims, spreads):
     """Record and show the verdict on the claim that the self-motion exists for infinitely many positions."""
     return record.verdict(
         "claim-any-position", "holds with a remark", anchor="som-any-position",
-        reason="The conditions written on the pose do not involve $x, y, z$, and the fibre through a pose of the "
-               "circle is one-dimensional at every position tried.",
-        remark="The paper's reason is not sufficient by itself: that the singularity does not depend on the position "
-               "does not make a self-motion exist; it is the position-independence of the self-motion conditions "
-               "that does. It holds, and more: there is a self-motion through every position, since the conditions written on "
-               "the pose ($q_1 q_4 = q_1 q_3 - q_2 q_4 = q_1 q_2 + q_3 q_4 = 0$) do not involve $x, y, z$.",
+        reason="The self-motion conditions written on the pose ($" + r",\ ".join(f"{sp.latex(c)} = 0" for c in on_pose)
+               + "$) do not involve $x, y, z$, and the fibre through a pose of the circle is one-dimensional at each "
+               f"of the {counted(len(dims) - 1, 'position')} tried.",
+        remark="The paper's reason does not suffice by itself: a singularity independent of the position does not make "
+               "a self-motion; the position-independence of the self-motion conditions does, and it gives more than "
+               "infinitely many positions: a self-motion through every position.",
         evidence={"conditions on the pose": r",\ ".join(sp.latex(c) for c in on_pose),
                   "fibre dimensions (circle poses, generic pose)": ", ".join(str(d) for d in dims),
                   "max joint change along the self-motions": sci(max(spreads))})
 
 
-#: the paper's labels of its isolated orientations in Figure 4 (None: drawn by the other point, -q)
-_PRINTED_POINTS = {(0, 0, 0): "identity $(0, 0, 0)$", (0, 0, 1): "half-turn about $z$: $(0, 0, \\pm 1)$",
-                   (0, 0, -1): None}
+#: the paper's labels of its isolated orientations in Figure 4, by the orientation's first point
+_PRINTED_POINTS = {(0, 0, 0): "identity $(0, 0, 0)$", (0, 0, 1): "half-turn about $z$: $(0, 0, \\pm 1)$"}
 
 
-def point_label(pt, print_applies: bool):
-    """The legend label of an isolated orientation in Figure 4: the paper's names on its page (None
-    for a point the paper's figure leaves out), its coordinates otherwise.
+def point_label(group, print_applies: bool) -> str:
+    r"""The legend label of an isolated orientation in Figure 4, given its points (one, or ``u`` and ``-u`` on the
+    unit sphere, as :func:`ppps.orientations.orientations_modulo_sign` groups them): the paper's names on its page,
+    its coordinates otherwise.
 
     Examples
     --------
-    >>> point_label((0, 0, 1.0), True), point_label((0.5, 0, 0), False)
-    ('half-turn about $z$: $(0, 0, \\\\pm 1)$', 'isolated $(0.500, 0.000, 0.000)$')
+    >>> point_label([(0, 0, 1.0), (0, 0, -1.0)], True), point_label([(0.5, 0, 0)], False)
+    ('half-turn about $z$: $(0, 0, \\pm 1)$', 'isolated $(0.500, 0.000, 0.000)$')
+    >>> point_label([(0.6, 0.8, 0), (-0.6, -0.8, 0)], False)
+    'isolated $\\pm(0.600, 0.800, 0.000)$'
     """
-    key = tuple(round(v, 9) for v in pt)
+    key = tuple(round(float(v), 9) + 0.0 for v in group[0])
     if print_applies and key in _PRINTED_POINTS:
         return _PRINTED_POINTS[key]
-    return "isolated $(" + ", ".join(f"{v:.3f}" for v in pt) + ")$"
+    coords = "(" + ", ".join(f"{float(v):.3f}" for v in group[0]) + ")"
+    return "isolated $" + ("\\pm" if len(group) > 1 else "") + coords + "$"
 
 
 def figure_verdict(n_points: int, n_orientations: int, n_checked: int, points, surfaces):
@@ -719,7 +763,9 @@ def engines_skipped(elim, degree: int) -> Markdown:
 
 
 def home_fibre_shown(fibre, pieces) -> list:
-    """For the paper's design: the fibre of the direct kinematics through the home pose, piece by piece."""
+    """For the paper's design: the fibre of the direct kinematics through the home pose, piece by piece
+    (``pieces`` as :func:`ppps.groebner.opposite_quaternion_pairs` pairs them: a pose is shown once, not as q
+    and as -q)."""
     return [Markdown("For the paper's design the home pose has actuated values on the self-motion component. "
                      "The fibre through the home pose (" + basis_words(fibre).rstrip(".") + "), piece by piece:"),
             pieces_math(pieces)]
