@@ -11,16 +11,21 @@ any source computes the result again.  Without the variable nothing is written.
 
 Examples
 --------
+>>> import os
+>>> from unittest import mock
 >>> calls = []
 >>> @shared_result
 ... def answer():
 ...     calls.append(1)
 ...     return 42
->>> answer(), answer(), len(calls)
+>>> with mock.patch.dict(os.environ, {SHARED_RESULTS_VARIABLE: ""}):  # no folder: kept in the process only
+...     answer(), answer(), len(calls)
 (42, 42, 1)
 """
 from __future__ import annotations
 
+import contextlib
+import fcntl
 import functools
 import hashlib
 import os
@@ -53,12 +58,39 @@ def source_key() -> str:
     return h.hexdigest()
 
 
+_ABSENT = object()
+
+
+def _read(path: Path):
+    """The result kept in ``path``, or ``_ABSENT`` (no file, or one that cannot be read: it is computed again)."""
+    try:
+        return pickle.loads(path.read_bytes())
+    except Exception:  # noqa: BLE001 - absent, truncated or written by another version
+        return _ABSENT
+
+
+@contextlib.contextmanager
+def _computing(path: Path):
+    """Hold the lock file of ``path`` while its result is computed (``fcntl.flock``: released when the process ends
+    however it ends); without a folder that can hold it, nothing is locked."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        handle = open(path.with_name(path.name + ".lock"), "a")
+    except OSError:
+        yield
+        return
+    with handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        yield
+
+
 def shared_result(function):
     """Decorate a function without arguments: its result is computed once per build (see the module).
 
     A file that cannot be read (absent, truncated, written by another version) is ignored and the
-    result computed; it is written atomically (a temporary file renamed), so two processes computing
-    it at once leave one whole file.
+    result computed; it is written atomically (a temporary file renamed).  While one process computes it, it holds
+    a lock file beside it: another process that needs the same result waits, then reads the file, instead of
+    computing it a second time (the book's kernels run two at a time and often need the same result at once).
     """
     name = f"{function.__module__}.{function.__qualname__}"
 
@@ -69,21 +101,24 @@ def shared_result(function):
         if not folder:
             return function()
         path = Path(folder) / f"{name}-{source_key()[:20]}.pickle"
-        try:
-            return pickle.loads(path.read_bytes())
-        except Exception:  # noqa: BLE001 - absent or unreadable: compute it
-            pass
-        value = function()
-        try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            for old in path.parent.glob(f"{name}-*.pickle"):
-                if old != path:
-                    old.unlink(missing_ok=True)
-            tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-            tmp.write_bytes(pickle.dumps(value))
-            os.replace(tmp, path)
-        except OSError:  # a read-only or full disk: the result is still returned
-            pass
+        value = _read(path)
+        if value is not _ABSENT:
+            return value
+        # one process computes it, the others wait for its file (kernels started together need the same result)
+        with _computing(path):
+            value = _read(path)
+            if value is not _ABSENT:
+                return value
+            value = function()
+            try:
+                for old in path.parent.glob(f"{name}-*.pickle"):
+                    if old != path:
+                        old.unlink(missing_ok=True)
+                tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+                tmp.write_bytes(pickle.dumps(value))
+                os.replace(tmp, path)
+            except OSError:  # a read-only or full disk: the result is still returned
+                pass
         return value
 
     return wrapper

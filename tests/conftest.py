@@ -30,6 +30,14 @@ import pytest
 from hypothesis import settings
 
 from ppps.book import HTML, ROOT
+from ppps.book.driver import CACHE
+from ppps.memo import SHARED_RESULTS_VARIABLE
+
+# The results for a general layout (ppps.memo) are kept in the driver's folder, as the book's kernels keep them:
+# the two test processes compute each once between them, or read it from the last build of the same sources (its
+# key holds every source file of the mathematics).  The determinism test's second build computes them again from
+# nothing (the driver sets the variable to its copy's folder); a reader's commands do not see it (reader_env).
+os.environ.setdefault(SHARED_RESULTS_VARIABLE, str(CACHE / "shared-results"))
 
 # Property tests give the same examples every run (derandomized: drawn from a seed fixed by the test's
 # name, no example database); a failing example found once is kept in its test with @example.
@@ -197,7 +205,8 @@ _reader: dict = {}
 def reader_env() -> dict:
     """The environment of a reader's commands: this session's, without any path to the checkout."""
     env = {k: v for k, v in os.environ.items()
-           if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV", "PPPS_RECORD_FILE", "PPPS_PROFILE_FILE")}
+           if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV", "PPPS_RECORD_FILE", "PPPS_PROFILE_FILE",
+                        SHARED_RESULTS_VARIABLE)}
     env["PIP_DISABLE_PIP_VERSION_CHECK"] = "1"
     env["PIP_NO_COMPILE"] = "1"  # faster: the kernel compiles only the modules it imports, once
     return env

@@ -186,11 +186,11 @@ _OVERFLOWING = """() => {
 _MATH_SOURCES = "() => document.querySelectorAll('.math, .MathJax_Preview, span.math, div.math').length"
 
 
-#: A screenshot's height at most: the top of each page, about four screens (the page's opening, its
-#: summary of results, the first figures).  A whole chapter (up to 28 000 px at 1280 px) would take most
+#: A screenshot's height at most: the top of each page, about two and a half screens (the page's opening,
+#: its summary of results).  A whole chapter (up to 28 000 px at 1280 px) would take most
 #: of the test's time to paint and encode, twice per page; the checks above read every element of the
 #: whole page, not the screenshot.
-SHOT_HEIGHT = 4_000
+SHOT_HEIGHT = 2_400
 
 
 def _screenshot(page, stem: str) -> Path:

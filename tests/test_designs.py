@@ -9,6 +9,9 @@ The notebooks are executed two at a time, each in its own process, into a tempor
 results that hold for every layout are read from the driver's folder of shared results
 (:mod:`ppps.memo`), as the book's own runs read them.
 
+A chapter that the book's own plan executes at one of these designs (chapter 3 at the U-shaped layout, the
+variant legs90) is checked in the session's build instead of being executed again (:func:`book_run_for`).
+
 The runs take fewer samples than the book's (:data:`SAMPLING`): random test points, map and surface
 grids, postures and animation frames.  Every cell still runs and every check still holds for each
 design; only the number of numeric points a check or a figure draws on is smaller.
@@ -43,13 +46,30 @@ DESIGNS = {
 #: then complete with what it has (each such step recorded as not computed within the budget).
 HARD = {"degree-12": {"leg_angles_deg": [0, 95, -125]}}
 HARD_CHAPTER = "04-self-motion-orientations"
-#: The CPU budget of a symbolic step in that run (``PPPS_STEP_SECONDS``; the book's is 30 s): the same step
-#: (the check of the first component's basis, which takes longer than 30 s there) is stopped, 24 s sooner.
-HARD_STEP_SECONDS = 6
+#: The CPU budget of a symbolic step in that run (``PPPS_STEP_SECONDS``; the book's is 30 s): the step the book's
+#: budget stops there (the check of the first component's basis, past 30 s) is stopped 27 s sooner, and so is the
+#: elimination without the unit norm (about 5 s), whose page then says it was not computed.
+HARD_STEP_SECONDS = 3
 
 #: The sampling sizes of these runs, the smallest each chapter accepts or close to it (see
 #: ppps.book.params.PARAMETERS); a chapter takes those of its template's parameters cell.
 SAMPLING = {"n_random": 6, "map_resolution": 40, "n_postures": 2, "animation_frames": 3, "resolution": 16}
+
+
+def book_run_for(chapter: str, design: str):
+    """The run of the book's own plan that executes ``chapter`` at ``design`` (the same leg angles and edge), or None.
+
+    The session's build executes it (with the book's sampling, every check of the notebook included), so it is not
+    executed a second time here: its test reads the build's notebook (the variant legs90 is chapter 3 at the
+    U-shaped layout)."""
+    from ppps.book import load_plan
+
+    want = {"edge": 1, **DESIGNS.get(design, HARD.get(design, {}))}
+    for run in load_plan():
+        if Path(run.template).stem == chapter and all(run.parameters.get(k, 1 if k == "edge" else None) == v
+                                                      for k, v in want.items()):
+            return run
+    return None
 
 
 def run_parameters(template: Path, design: str) -> dict:
@@ -78,7 +98,7 @@ def _command(template: Path, out: Path, params: dict) -> list:
 def executed(tmp_path_factory):
     """Run all chapter x design combinations, two processes at a time; map (chapter, design) -> result."""
     out_dir = tmp_path_factory.mktemp("designs")
-    jobs = [(HARD_CHAPTER, d) for d in HARD] + [(c, d) for d in DESIGNS for c in CHAPTERS]
+    jobs = [(HARD_CHAPTER, d) for d in HARD] + [(c, d) for d in DESIGNS for c in CHAPTERS if book_run_for(c, d) is None]
     results, running = {}, []
     # the layout-independent results (the general det A, the layout theorems, ...) from the folder the
     # driver keeps them in: keyed by the mathematics' sources, the same result whichever run computes it
@@ -110,7 +130,15 @@ def executed(tmp_path_factory):
 
 @pytest.mark.parametrize("design", list(DESIGNS))
 @pytest.mark.parametrize("chapter", CHAPTERS)
-def test_chapter_runs_for_design(executed, chapter, design):
+def test_chapter_runs_for_design(executed, chapter, design, request):
+    run = book_run_for(chapter, design)
+    if run is not None:  # executed by the session's build, which succeeded only if every run of its plan did
+        request.getfixturevalue("built_book")
+        nb = json.loads((ROOT / "book" / f"{run.output}.ipynb").read_text(encoding="utf-8"))
+        errors = [o.get("ename") for c in nb["cells"] for o in c.get("outputs", []) if o.get("output_type") == "error"]
+        injected = "".join(next(c["source"] for c in nb["cells"] if "injected-parameters" in c["metadata"].get("tags", [])))
+        assert not errors and f"leg_angles_deg = {DESIGNS[design]['leg_angles_deg']!r}" in injected, (run.output, errors)
+        return
     code, output, seconds, _ = executed[(chapter, design)]
     assert code == 0, f"{chapter} for {design} ({DESIGNS[design]}) failed after {seconds:.0f} s:\n{output}"
 

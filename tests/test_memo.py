@@ -40,3 +40,35 @@ def test_without_the_variable_nothing_is_written(tmp_path, monkeypatch):
     assert result() == result() and len(calls) == 1
     assert not list(tmp_path.rglob("*"))
 
+
+
+_TWO_PROCESSES = """
+import sys, time
+from ppps import memo
+
+@memo.shared_result
+def slow():
+    with open(sys.argv[1], "a") as fh:
+        fh.write("computed\\n")
+    time.sleep(1.0)
+    return 42
+
+print(slow())
+"""
+
+
+def test_two_processes_started_together_compute_it_once(tmp_path):
+    """While one process computes a shared result, another that needs it waits for the file."""
+    import os
+    import subprocess
+    import sys
+
+    from ppps.book import ROOT
+
+    env = dict(os.environ, PYTHONPATH=str(ROOT), **{memo.SHARED_RESULTS_VARIABLE: str(tmp_path / "shared")})
+    counter = tmp_path / "computed.txt"
+    procs = [subprocess.Popen([sys.executable, "-c", _TWO_PROCESSES, str(counter)], env=env, stdout=subprocess.PIPE,
+                              text=True) for _ in range(2)]
+    outputs = [p.communicate(timeout=60)[0].strip() for p in procs]
+    assert outputs == ["42", "42"] and all(p.returncode == 0 for p in procs), outputs
+    assert counter.read_text().splitlines() == ["computed"], counter.read_text()
