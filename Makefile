@@ -24,7 +24,12 @@ $(ACTIONLINT): tools/actionlint/package.json tools/actionlint/package-lock.json
 	cd tools/actionlint && npm ci --no-audit --no-fund --loglevel=error
 	touch $(ACTIONLINT)
 
+# the package's bytecode, written once (an environment with PYTHONDONTWRITEBYTECODE set would otherwise compile
+# every module of ppps again in each kernel and test process); compileall skips what is up to date
+BYTECODE := $(VENV)/bin/python -m compileall -q ppps tests
+
 book: $(STAMP)
+	$(BYTECODE)
 	$(VENV)/bin/python -m ppps.book
 
 pdf: book
@@ -34,10 +39,12 @@ pdf: book
 # modules started first (tests/conftest.py, LONGEST_FIRST; hence --no-loadscope-reorder);
 # --durations lists the slowest tests (the README's table of where the time goes)
 test: $(STAMP) $(ACTIONLINT)
+	$(BYTECODE)
 	$(VENV)/bin/python -m pytest -n 2 --dist loadgroup --no-loadscope-reorder --durations=15
 
 # the edit loop: unit tests and doctests, without building the book (tests marked "book" left out)
 check: $(STAMP)
+	$(BYTECODE)
 	$(VENV)/bin/python -m pytest -n 2 -m "not book" -q --durations=5
 
 bench: $(STAMP)

@@ -1281,11 +1281,11 @@ def cardanic_proof() -> Derivation:
     ok = (aD * uj - bD * uk - D * w).applyfunc(sp.expand) == sp.zeros(2, 1)
     steps.append(_step(
         "the two vertices",
-        r"Write the plan views of $\mathbf C_j, \mathbf C_k$ as $A = O + \sigma_j u_j$ and $B = O + \sigma_k u_k$. Since "
-        r"$A - B = \mathrm{Rot}(\varphi)\,\Delta$ with $\Delta$ the (constant) plan view of $\mathbf C_j - \mathbf C_k$ in the "
-        r"moving plane, $\sigma_j$ and $\sigma_k$ are fixed by $\varphi$:",
-        r"\begin{gathered}\sigma_j = \frac{(\mathrm{Rot}(\varphi)\Delta) \times u_k}{S_{jk}}, \quad \sigma_k = "
-        r"\frac{(\mathrm{Rot}(\varphi)\Delta) \times u_j}{S_{jk}},\\ \sigma_j u_j - \sigma_k u_k = "
+        r"Write the plan views of $\mathbf C_j, \mathbf C_k$ as $\hat{\mathbf C}_j = O + \ell_j u_j$ and $\hat{\mathbf C}_k = O + \ell_k u_k$. Since "
+        r"$\hat{\mathbf C}_j - \hat{\mathbf C}_k = \mathrm{Rot}(\varphi)\,\Delta$ with $\Delta$ the (constant) plan view of $\mathbf C_j - \mathbf C_k$ in the "
+        r"moving plane, $\ell_j$ and $\ell_k$ are fixed by $\varphi$:",
+        r"\begin{gathered}\ell_j = \frac{(\mathrm{Rot}(\varphi)\Delta) \times u_k}{S_{jk}}, \quad \ell_k = "
+        r"\frac{(\mathrm{Rot}(\varphi)\Delta) \times u_j}{S_{jk}},\\ \ell_j u_j - \ell_k u_k = "
         r"\mathrm{Rot}(\varphi)\,\Delta\end{gathered}", ok, "expansion"))
     # closed form: X = O + a u_j + Rot (X' - A')
     XD = D * O + aD * uj + D * (Rot * (Xp - Ap))
@@ -1298,7 +1298,7 @@ def cardanic_proof() -> Derivation:
     steps.append(_step(
         "the closed form of the motion",
         r"Every point $X'$ of the moving plane moves as a sum of two opposite rotations, with "
-        r"$M' = \frac{A' + B'}{2} - \frac{\cot(\theta_k - \theta_j)}{2} J\Delta$ and "
+        r"$M' = \frac{\hat{\mathbf C}'_j + \hat{\mathbf C}'_k}{2} - \frac{\cot(\theta_k - \theta_j)}{2} J\Delta$ and "
         r"$\Xi = \frac{u_j u_k \bar\Delta}{2\mathrm{i}S_{jk}}$ (complex form, $J$ the quarter turn):",
         r"X(\varphi) = O + \mathrm{e}^{\mathrm{i}\varphi}(X' - M') + \Xi\, \mathrm{e}^{-\mathrm{i}\varphi}", ok,
         "expansion; reduction modulo the circle relations of $u_j, u_k, \\mathrm{e}^{\\mathrm{i}\\varphi}$"))
@@ -1340,9 +1340,9 @@ def cardanic_proof() -> Derivation:
                        - (Xv - Ov).dot(Xv - Iv)) == 0
     steps.append(_step(
         "the vertices are on the rolling circle",
-        r"$|A' - M'| = |B' - M'| = r$; and the third vertex $C_m$ too: its axis passes through $O$ (the "
-        r"concurrency $d = 0$ of :func:`tilt_derivation`) and the pole lies on its normal at $C_m$, so "
-        r"$(C_m - O) \cdot (C_m - I) = 0$ and $C_m$ is on the circle of diameter $OI$, the rolling circle "
+        r"$|\hat{\mathbf C}'_j - M'| = |\hat{\mathbf C}'_k - M'| = r$; and the third vertex $\mathbf C_m$ too: its axis passes through $O$ (the "
+        r"concurrency $d = 0$ of :func:`tilt_derivation`) and the pole lies on its normal at $\mathbf C_m$, so "
+        r"$(\mathbf C_m - O) \cdot (\mathbf C_m - I) = 0$ and $\mathbf C_m$ is on the circle of diameter $OI$, the rolling circle "
         r"(Thales). The rolling circle is the circumcircle of the plan view of the platform.",
         r"|X - \tfrac{O + I}{2}|^2 - \tfrac{|I - O|^2}{4} = (X - O)\cdot(X - I)", on_circle and thales,
         "reduction modulo the circle relations; expansion"))
@@ -1353,12 +1353,13 @@ def cardanic_proof() -> Derivation:
     ok = sp.simplify(sp.expand(sp.expand(lhs) - sp.expand(rhs.rewrite(sp.exp)))) == 0
     steps.append(_step(
         "an elliptic trammel",
-        r"With $X' - M' = \rho \mathrm{e}^{\mathrm{i}\gamma}$ and $\Xi = r \mathrm{e}^{\mathrm{i}\gamma'}$, the point moves on an ellipse of semi-axes "
-        r"$\rho + r$ and $|\rho - r|$ about $O$; the points of the rolling circle ($\rho = r$) move on diameters "
-        r"of the fixed circle, of direction $\mathrm{e}^{\mathrm{i}(\gamma + \gamma')/2}$, so two vertices on one line through $O$ "
+        r"With $X' - M' = |X' - M'|\,\mathrm{e}^{\mathrm{i}\Phi}$ and $\Xi = r \mathrm{e}^{\mathrm{i}\Psi}$, the point moves on an ellipse of semi-axes "
+        r"$|X' - M'| + r$ and $\big||X' - M'| - r\big|$ about $O$; the points of the rolling circle ($|X' - M'| = r$) move on diameters "
+        r"of the fixed circle, of direction $\mathrm{e}^{\mathrm{i}(\Phi + \Psi)/2}$, so two vertices on one line through $O$ "
         r"coincide in plan view, and each vertex slides on its axis.",
-        r"\mathrm{e}^{-\mathrm{i}\frac{\gamma + \gamma'}{2}}\big(X(\varphi) - O\big) = (\rho + r)\cos\varphi' + \mathrm{i}(\rho - r)\sin\varphi', \quad "
-        r"\varphi' = \varphi + \tfrac{\gamma - \gamma'}{2}", ok, "expansion of exponentials"))
+        r"\begin{gathered}\mathrm{e}^{-\mathrm{i}\frac{\Phi + \Psi}{2}}\big(X(\varphi) - O\big) = (|X' - M'| + r)\cos\varphi' "
+        r"+ \mathrm{i}(|X' - M'| - r)\sin\varphi',\\ \varphi' = \varphi + \tfrac{\Phi - \Psi}{2}\end{gathered}", ok,
+        "expansion of exponentials"))
     return Derivation(
         "Every real self-motion is a Cardanic motion",
         r"X(\varphi) = O + \mathrm{e}^{\mathrm{i}\varphi}(X' - M') + \Xi \mathrm{e}^{-\mathrm{i}\varphi}, \qquad |\Xi| = r = "

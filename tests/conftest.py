@@ -56,8 +56,10 @@ BOOK_FIXTURES = {"built_book"}
 
 
 #: Test modules that must run in one test process, one after the other: the PDF build copies the
-#: PDF into the site, which the archive packs.
-SHARED_GROUPS = {"test_pdf": "pdf-and-archive", "test_dist": "pdf-and-archive"}
+#: PDF into the site, which the archive packs; the reader's checks and the citations' share one parse of each page.
+SHARED_GROUPS = {"test_pdf": "pdf-and-archive", "test_dist": "pdf-and-archive",
+                 # both read every page's reader text, parsed once (tests.test_reader._parts)
+                 "test_reader": "reader-text", "test_references": "reader-text"}
 #: Test modules whose tests each build in a copy of their own (no module fixture): spread test by test.
 SPLIT_MODULES = {"test_variants"}
 
@@ -115,7 +117,7 @@ def _ignore(directory, names):
         return [n for n in names if n in _SKIP_TOP]
     if d == ROOT / "_build":
         return [n for n in names if n in _SKIP_BUILD]
-    return [n for n in names if n in ("__pycache__", ".ipynb_checkpoints")]
+    return [n for n in names if n == ".ipynb_checkpoints"]  # bytecode is copied: a copy's kernels need not compile
 
 
 def copy_repository(dest: Path, with_html: bool = False) -> Path:

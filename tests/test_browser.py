@@ -251,6 +251,7 @@ def visits(browser, server):
             "mathjax_errors": page.locator("mjx-merror, [data-mjx-error]").count(),
             "text": page.evaluate(_VISIBLE_TEXT),
             "animations": _play_animations(page),
+            "dropdown_titles": {1280: page.evaluate(_DROPDOWN_TITLES)},
         }
         stem = name[:-len(".html")].replace("/", "-")  # variants/legs90.html: variants-legs90
         shots = [_screenshot(page, stem)]
@@ -258,6 +259,7 @@ def visits(browser, server):
             page.set_viewport_size({"width": width, "height": 900})
             page.evaluate(_SETTLE)
             overflowing[width] = page.evaluate(_OVERFLOWING)
+            info["dropdown_titles"][width] = page.evaluate(_DROPDOWN_TITLES)
             shots.append(_screenshot(page, f"{stem}-{width}"))
         info["overflow"] = overflowing
         info["screenshots"] = shots
@@ -265,6 +267,14 @@ def visits(browser, server):
         results[name] = info
         v.close()
     return results
+
+
+#: The title bar of each closed dropdown (a derivation step by step): its text and height in px.  A title too long
+#: for one line beside the toggle's "Click to show" is drawn as an empty bar.
+_DROPDOWN_TITLES = """() => [...document.querySelectorAll('div.dropdown.admonition > .admonition-title')]
+  .map(t => [t.textContent.trim().slice(0, 70), t.getBoundingClientRect().height])"""
+#: The height of a one-line title bar (39 px with the theme's padding), with room to spare.
+ONE_LINE_TITLE_PX = 50
 
 
 def _play_animations(page, timeout_ms=15000):
@@ -371,6 +381,14 @@ def test_direct_kinematics_page_has_a_running_animation(visits):
     if page not in visits:
         pytest.skip("chapter 02-direct-kinematics is not in the book yet")
     assert visits[page]["animations"] and all(visits[page]["animations"])
+
+
+def test_every_dropdown_title_is_one_line(visits):
+    """A closed dropdown's title stays on one line at every width (a longer one is hidden behind the toggle)."""
+    bad = {f"{n} at {w} px": [t for t in titles if t[1] > ONE_LINE_TITLE_PX]
+           for n, v in visits.items() for w, titles in v["dropdown_titles"].items()}
+    assert any(t for v in visits.values() for t in v["dropdown_titles"][1280]), "no dropdown found on any page"
+    assert {k: b for k, b in bad.items() if b} == {}
 
 
 def test_screenshots_saved(visits):

@@ -111,7 +111,7 @@ def _is_code_block(el) -> bool:
 _FORMULA = re.compile("\x00(\\d+)\x00")
 
 
-@functools.lru_cache(maxsize=4)
+@functools.lru_cache(maxsize=64)  # every page of the book: test_references reads the same parts (one test process)
 def _parts(html: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
     """One parse of a page: its reader blocks with each formula marked by its number, and the formulas."""
     soup = BeautifulSoup(html, "html.parser")

@@ -8,6 +8,7 @@ bibliography file need no build.
 """
 from __future__ import annotations
 
+import html as htmllib
 import re
 
 import pybtex.database
@@ -44,10 +45,20 @@ def named(blocks: list[str]) -> set[str]:
     return found
 
 
+_LINK = re.compile(r"<a\b[^>]*>", re.S)
+_HREF = re.compile(r"""\bhref=(["'])(?:[^"']*/)?references\.html#[^"']*\1""")
+_TITLE = re.compile(r"""\btitle=(["'])(.*?)\1""", re.S)
+
+
 def cited(html: str) -> list[str]:
-    """The formatted entries (tooltips) of the citation links of a page."""
-    soup = BeautifulSoup(html, "html.parser")
-    return [a.get("title", "") for a in soup.find_all("a", href=re.compile(r"(^|/)references\.html#"))]
+    """The formatted entries (tooltips) of the citation links of a page (read from the links' tags: the page is
+    parsed once, by :func:`tests.test_reader.reader_parts`)."""
+    found = []
+    for tag in _LINK.finditer(html):
+        if _HREF.search(tag.group(0)):
+            title = _TITLE.search(tag.group(0))
+            found.append(htmllib.unescape(title.group(2)) if title else "")
+    return found
 
 
 def uncited(html: str) -> set[str]:

@@ -119,12 +119,25 @@ _THEN_NUMBER = re.compile(r"\$([^$]+)\$ ?([=≠≤≥]) ?(\d+(?:\.\d+)?)(?![\w.�
 
 
 def _joined_math(text: str) -> str:
-    """Formulas that one operator joins made one formula: ``$a$ + $b$ = 0`` becomes ``$a + b = 0$`` (mathematics set
-    in pieces reads as words between symbols)."""
+    r"""Formulas that one operator joins made one formula: ``$a$ + $b$ = 0`` becomes ``$a + b = 0$`` (mathematics set
+    in pieces reads as words between symbols); two symbols side by side are a product.  A long formula that its
+    writer split into pieces so that it can wrap (``$a + b$ $+\ c$``) is left as it is.
+
+    Examples
+    --------
+    >>> _joined_math("$q_{1}$ $q_{4}$ = 0 and $a + b$ $+\\ c$")
+    '$q_{1} q_{4} = 0$ and $a + b$ $+\\ c$'
+    """
+    def join(m):
+        left, op, right = m.groups()
+        if op == " " and any(c in left + right for c in "+-=\\"):  # a long formula split on purpose, to wrap
+            return m.group(0)
+        return f"${left} {_OPERATOR_TEX[op]} {right}$".replace("  ", " ")
+
     previous = None
     while previous != text:
         previous = text
-        text = _BETWEEN.sub(lambda m: f"${m.group(1)} {_OPERATOR_TEX[m.group(2)]} {m.group(3)}$".replace("  ", " "), text)
+        text = _BETWEEN.sub(join, text)
     return _THEN_NUMBER.sub(lambda m: f"${m.group(1)} {_OPERATOR_TEX[m.group(2)]} {m.group(3)}$", text)
 
 
