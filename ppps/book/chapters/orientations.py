@@ -647,6 +647,19 @@ def point_label(group, print_applies: bool) -> str:
     return "isolated $" + ("\\pm" if len(group) > 1 else "") + coords + "$"
 
 
+def _point_names(points) -> list:
+    """The rotations of isolated points ``(q2, q3, q4)`` of the unit ball (``q1 >= 0`` from the unit norm), each named
+    once (:func:`orientation_name`; ``u`` and ``-u`` on the sphere are one rotation).
+
+    Examples
+    --------
+    >>> _point_names([(0, 0, 0), (0, 0, 1), (0, 0, -1)])
+    ['the identity', 'the half-turn about $z$']
+    """
+    return list(dict.fromkeys(
+        orientation_name((sp.sqrt(1 - sum(sp.nsimplify(c) ** 2 for c in p)),) + tuple(p)) for p in points))
+
+
 def figure_verdict(n_points: int, n_orientations: int, n_checked: int, points, surfaces):
     """Record and show the verdict on Figure 4, regenerated from the computed circle and surfaces; its caption
     has a slip (the remark)."""
@@ -656,7 +669,7 @@ def figure_verdict(n_points: int, n_orientations: int, n_checked: int, points, s
                "surfaces, which lie where the caption places them.",
         remark="The caption speaks of the 'workspace', but the figure lives in orientation (quaternion) space, and "
                f"the locus also has {number_word(n_points)} isolated points ({number_word(n_orientations)} "
-               "orientations: the identity and the half-turn about $z$) that are not self-motions.",
+               f"orientations: {' and '.join(_point_names(points))}) that are not self-motions.",
         evidence={"circle samples checked against the basis": n_checked,
                   "isolated points": ", ".join("(" + ", ".join(sp.latex(c) for c in p) + ")" for p in points),
                   "surfaces drawn": ", ".join(sp.latex(f) for f in surfaces)})
