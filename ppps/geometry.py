@@ -21,7 +21,7 @@ ROTATION_TOLERANCE = 1e-6
 __all__ = [
     "rotation_matrix", "leg_frame", "base_points", "platform_points",
     "vertices", "vertices_in_leg_frames", "quaternion_from_matrix", "leg_direction", "numeric_value",
-    "platform_edge_lengths", "placement_defects", "double_cover",
+    "platform_edge_lengths", "placement_defects", "double_cover", "axis_angle",
 ]
 
 
@@ -345,3 +345,26 @@ def double_cover(half_turn=(0.0, 0.6, 0.8, 0.0)) -> tuple:
     symbolic = all(sp.expand(e) == 0 for e in R - R_minus)
     numeric = bool(np.allclose(rotation_matrix(half_turn), rotation_matrix(tuple(-v for v in half_turn))))
     return symbolic, numeric
+
+
+def axis_angle(q) -> tuple:
+    """The rotation of a unit quaternion ``(q1, q2, q3, q4)`` as its angle in degrees, in ``[0, 180]``, and its unit
+    axis, exactly (SymPy).  ``q`` and ``-q`` give the same answer: the sign is taken with ``q1 >= 0``, and for a
+    half-turn (``q1 = 0``) with the axis's first nonzero coordinate positive.  The identity has angle 0 and no axis.
+
+    Examples
+    --------
+    >>> axis_angle((0, 0, 0, -1)), axis_angle((-1, 0, 0, 0))
+    ((180, (0, 0, 1)), (0, None))
+    >>> axis_angle((sp.Rational(1, 2), 0, 0, -sp.sqrt(3) / 2))
+    (120, (0, 0, -1))
+    """
+    q1, v = sp.nsimplify(q[0]), [sp.nsimplify(c) for c in q[1:]]
+    if all(c == 0 for c in v):
+        return 0, None
+    first = next(c for c in v if c != 0)
+    if q1 < 0 or (q1 == 0 and first < 0):
+        q1, v = -q1, [-c for c in v]
+    norm = sp.sqrt(sum(c**2 for c in v))
+    return sp.simplify(sp.deg(2 * sp.acos(q1))), tuple(sp.simplify(c / norm) for c in v)
+

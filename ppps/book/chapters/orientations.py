@@ -449,26 +449,21 @@ def square_sentence(circle_q, det_in_square: bool, square) -> Markdown:
 
 
 def orientation_name(q) -> str:
-    """A rotation named from its unit quaternion ``(q1, q2, q3, q4)`` (exact): the identity, a half-turn about its
-    axis, or a turn by its angle about its axis.
+    """A rotation named from its unit quaternion ``(q1, q2, q3, q4)``, from :func:`ppps.geometry.axis_angle`: the
+    identity, a half-turn about its axis, or a turn by its angle about its axis.
 
     Examples
     --------
     >>> orientation_name((1, 0, 0, 0)), orientation_name((0, 0, 0, -1)), orientation_name((0, 1, 0, 0))
     ('the identity', 'the half-turn about $z$', 'the half-turn about $x$')
     """
-    q1, axis = sp.nsimplify(q[0]), [sp.nsimplify(c) for c in q[1:]]
-    if all(c == 0 for c in axis):
+    from ...geometry import axis_angle
+
+    angle, axis = axis_angle(q)
+    if axis is None:
         return "the identity"
-    if any(c < 0 for c in axis if c != 0) and all(c <= 0 for c in axis):  # q and -q: the axis taken positive
-        q1, axis = -q1, [-c for c in axis]
-    named = {(1, 0, 0): "$x$", (0, 1, 0): "$y$", (0, 0, 1): "$z$"}
-    norm = sp.sqrt(sum(c**2 for c in axis))
-    key = tuple(sp.simplify(c / norm) for c in axis)
-    where = named.get(key, "$(" + ", ".join(sp.latex(c) for c in key) + ")$")
-    if q1 == 0:
-        return f"the half-turn about {where}"
-    return f"the turn by ${sp.latex(sp.deg(2 * sp.acos(q1)))}^\\circ$ about {where}"
+    where = {(1, 0, 0): "$x$", (0, 1, 0): "$y$", (0, 0, 1): "$z$"}.get(axis, "$(" + ", ".join(map(sp.latex, axis)) + ")$")
+    return f"the half-turn about {where}" if angle == 180 else f"the turn by ${sp.latex(angle)}^\\circ$ about {where}"
 
 
 def singular_verdict(det_A, circle_q, isolated, n_points: int, n_orientations: int, ellipsoid, cylinder):
@@ -480,8 +475,10 @@ def singular_verdict(det_A, circle_q, isolated, n_points: int, n_orientations: i
 
     ideal = ", ".join(sp.latex(e) for e in circle_q.exprs)
     vanishing = [f for f, _ in sp.factor_list(det_A, *S.quaternion)[1] if gb.vanishes_on(f, circle_q.exprs, S.quaternion)]
-    r33 = sp.expand(2 * S.q1**2 + 2 * S.q4**2 - 1)
-    _, r33_on = sp.reduced(r33, list(circle_q.exprs), *S.quaternion, order="lex")
+    from ...geometry import rotation_matrix
+
+    _, r33_on = sp.reduced(sp.expand(rotation_matrix(S.quaternion)[2, 2]), list(circle_q.exprs), *S.quaternion,
+                           order="lex")
     tilt = (f"tilt ${sp.latex(sp.deg(sp.acos(r33_on)))}^\\circ$" if r33_on.is_number else "")
     factors = (f"both factors ${sp.latex(vanishing[0])}$ and ${sp.latex(vanishing[1])}$ of $\\det\\mathbf A$ vanish there"
                if len(vanishing) == 2 else
