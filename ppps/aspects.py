@@ -82,7 +82,8 @@ from .memo import shared_result
 
 __all__ = ["Aspect", "Aspects", "SelfMotionBorder", "aspects", "aspect_findings", "aspect_pieces", "aspect_path",
            "path_stays", "general_uniqueness_identity", "vertical_transversality", "grid_components", "hopf_grid",
-           "home_reaches_self_motion", "ASPECT_TOLERANCE", "GRID_RESOLUTION"]
+           "home_reaches_self_motion", "figure_1_reach_law", "figure_1_layout_factor", "reach_finding",
+           "ASPECT_TOLERANCE", "GRID_RESOLUTION"]
 
 #: a piece (R33 or the layout factor) below this, relative to its largest coefficient, counts as zero
 ASPECT_TOLERANCE = 1e-9
@@ -1080,6 +1081,185 @@ def home_reaches_self_motion(leg_angles_deg, edge: float = 1.0, tol: float = 1e-
     singular = np.abs(K1.imag) <= tol * scale
     reach = (r33 >= -tol) & ~singular
     return {"reachable": reach, "home_singular": singular, "r33": r33}
+
+
+def _trig_to_circle(expr):
+    """A polynomial in cos(theta_i), sin(theta_i) of :data:`ppps.singularity.THETA` written in c_i, s_i."""
+    from .singularity import LAYOUT_COS, LAYOUT_SIN, THETA
+    e = sp.expand(sp.expand_trig(sp.expand(expr, trig=True)))
+    return sp.expand(e.subs({**{sp.cos(t): c for t, c in zip(THETA, LAYOUT_COS)},
+                             **{sp.sin(t): s for t, s in zip(THETA, LAYOUT_SIN)}}))
+
+
+@shared_result
+def figure_1_reach_law():
+    r"""When a robot assembled as in Figure 1 can reach a self-motion, for every layout, proved step by step.
+
+    Figure 1's pose is the flat, unturned platform, q = (1, 0, 0, 0) (wherever it sits: det A
+    depends on the orientation only).  With the general factorization
+    det A = (e^3/4) ``|q|^2`` R33 L (:func:`ppps.singularity.general_parallel_singularity`) and
+    the theorem of the module docstring:
+
+    1. at q = 1, R33 = 1 and L = sqrt(3) X_1, with X_1 = (2/e) Im K_1 (the coefficient X_1 of the
+       general factorization);
+    2. Im K_1 = det[u_i, u_i . C_i] for the vertices C_i = V_i + P of the flat platform placed
+       anywhere (sum lambda_i u_i = 0): it vanishes exactly when the three lines through the C_i
+       along the horizontal actuated directions n_i have a common point;
+    3. a self-motion borders Figure 1's aspect (R33 > 0) exactly when its tilt is not negative,
+       and the self-motions' R33 is not negative exactly when ‖K_1‖ is at most ‖K_2‖, i.e. when
+       lambda_1 lambda_2 lambda_3 is not positive (‖K_1‖^2 - ‖K_2‖^2 = 2 sqrt(3) e^2 lambda_1 lambda_2 lambda_3).
+
+    So a robot assembled as in Figure 1 reaches a self-motion without crossing a parallel
+    singularity exactly when lambda_1 lambda_2 lambda_3 is not positive and X_1 is not zero.
+
+    Returns
+    -------
+    ppps.laws.Derivation
+        Its ``data`` holds ``X_1`` (in the leg angles theta_i, from the general factorization).
+
+    Examples
+    --------
+    >>> law = figure_1_reach_law()
+    >>> law.holds, [s.title for s in law.steps]
+    (True, ["Figure 1's pose in det A", 'the horizontal lines of action', "the self-motions Figure 1's aspect borders"])
+    """
+    import time
+
+    from .laws import Derivation, _abs2, _re_im, _step, _zero, general_layout
+    from .singularity import general_parallel_singularity
+    start = time.process_time()
+    G, Gs = general_layout(), general_parallel_singularity()
+    e, circ = G.edge, G.circles
+    X1_theta = Gs.coefficients["upright"][0]
+    X1 = _trig_to_circle(X1_theta)
+    im_K1 = _re_im(G.K1)[1]
+    q1, q2, q3, q4 = S.quaternion
+    (X1q, Y1q), (X2q, Y2q) = Gs.coefficients["upright"], Gs.coefficients["flipped"]
+    L = sp.sqrt(3) * (X1q * (q1**2 - q4**2) + 2 * Y1q * q1 * q4 - X2q * (q2**2 - q3**2) - 2 * Y2q * q2 * q3)
+    home = {q1: 1, q2: 0, q3: 0, q4: 0}
+    r33 = q1**2 - q2**2 - q3**2 + q4**2
+    ok1 = (r33.subs(home) == 1 and sp.expand(L.subs(home) - sp.sqrt(3) * X1q) == 0
+           and _zero(X1 - 2 * im_K1 / e, circ))
+    steps = [_step(
+        "Figure 1's pose in det A",
+        r"At Figure 1's orientation $q = (1, 0, 0, 0)$ the general factorization has $R_{33} = 1$ and leaves the "
+        r"layout factor $L = \sqrt3\,X_1$, where $X_1$ is a coefficient of the general factorization and "
+        r"equals $\tfrac{2}{e}\operatorname{Im}K_1$:",
+        r"\begin{gathered}\det\mathbf A\big|_{q = (1, 0, 0, 0)} = \tfrac{\sqrt3}{4}\,e^3 X_1, \\ X_1 = "
+        + sp.latex(X1_theta) + r" = \tfrac{2}{e}\operatorname{Im} K_1\end{gathered}", ok1,
+        r"substitution into the general factorization, and reduction modulo $c_i^2 + s_i^2 = 1$")]
+    px, py = sp.symbols("p_x p_y", real=True)
+    M = sp.Matrix([[c, s, c * (V[0] + px) + s * (V[1] + py)] for c, s, V in zip(G.cos, G.sin, G.points)])
+    ok2 = _zero(sp.expand(M.det()) - im_K1, circ)
+    steps.append(_step(
+        "the horizontal lines of action",
+        r"The horizontal actuated joint of leg $i$ pushes the vertex $\mathbf C_i$ along $\mathbf n_i$, so its line "
+        r"of action is $\mathbf u_i\cdot\mathbf x = \mathbf u_i\cdot\mathbf C_i$ in plan view. For the flat "
+        r"platform placed anywhere, $\mathbf C_i = \mathbf V_i + \mathbf P$, the determinant of the three lines is "
+        r"$\operatorname{Im}K_1$ (the position drops out because $\sum_i \lambda_i \mathbf u_i = 0$): Figure 1's "
+        r"pose is singular exactly when the three lines have a common point, about which the platform can start to "
+        r"turn with every horizontal actuator locked.",
+        r"\det\begin{bmatrix} c_i & s_i & \mathbf u_i\cdot(\mathbf V_i + \mathbf P)\end{bmatrix}_{i = 1, 2, 3}"
+        r" = \operatorname{Im} K_1 \quad\text{for every } \mathbf P", ok2,
+        r"reduction modulo $c_i^2 + s_i^2 = 1$, with the position $(p_x, p_y)$ as symbols"))
+    lam = sp.expand(G.lam[0] * G.lam[1] * G.lam[2])
+    ok3 = _zero(_abs2(G.K1) - _abs2(G.K2) - 2 * sp.sqrt(3) * e**2 * lam, circ)
+    steps.append(_step(
+        "the self-motions Figure 1's aspect borders",
+        r"Figure 1's pose has $R_{33} = 1 > 0$. A self-motion borders the two aspects of its side of $R_{33} = 0$, "
+        r"and all four when it is vertical (`ppps.aspects`), and a path inside an aspect reaches every point of "
+        r"its closure; so a robot assembled as in Figure 1 reaches a self-motion without crossing a parallel "
+        r"singularity exactly when the self-motion's $R_{33} = (|K_2| - |K_1|)/(|K_1| + |K_2|)$ is not negative, "
+        r"that is when $|K_1| \le |K_2|$:",
+        r"|K_1|^2 - |K_2|^2 = 2\sqrt3\,e^2\,\lambda_1\lambda_2\lambda_3", ok3,
+        r"reduction modulo $c_i^2 + s_i^2 = 1$"))
+    return Derivation(
+        title="When Figure 1's assembly reaches a self-motion",
+        result=(r"\text{Figure 1's assembly reaches a self-motion without crossing a parallel singularity} \iff "
+                r"\lambda_1\lambda_2\lambda_3 \le 0 \ \text{and}\ X_1 \ne 0"),
+        scope="every layout with horizontal passive axes, any edge; Figure 1's pose q = (1, 0, 0, 0)",
+        steps=tuple(steps), seconds=time.process_time() - start, data={"X_1": X1_theta})
+
+
+@functools.lru_cache(maxsize=None)
+def _x1_numeric():
+    from .singularity import THETA
+    return sp.lambdify(THETA, figure_1_reach_law().data["X_1"], "numpy")
+
+
+def figure_1_layout_factor(leg_angles_deg):
+    """X_1 of :func:`figure_1_reach_law` at given layouts (vectorized): Figure 1's pose is singular where it is 0.
+
+    Parameters
+    ----------
+    leg_angles_deg : array (..., 3)
+        Leg angles in degrees.
+
+    Returns
+    -------
+    numpy.ndarray
+        X_1 = (2/e) Im K_1, of shape (...); its zero set is a curve of the layout plane.
+
+    Examples
+    --------
+    >>> [round(float(x), 9) + 0.0 for x in figure_1_layout_factor([[0, 120, -120], [0, 30, -120]])]
+    [3.0, 0.0]
+    """
+    t = np.radians(np.asarray(leg_angles_deg, float))
+    return np.asarray(_x1_numeric()(t[..., 0], t[..., 1], t[..., 2]), float) + 0.0 * t[..., 0]
+
+
+def _distinct_directions(rad) -> np.ndarray:
+    """Grid points (radians, (..., 3)) whose three legs point in three different directions."""
+    gaps = (rad[..., 1] - rad[..., 0], rad[..., 2] - rad[..., 0], rad[..., 2] - rad[..., 1])
+    return np.all([np.abs(np.sin(g / 2)) > 1e-12 for g in gaps], axis=0)
+
+
+def reach_finding(step_deg: float = 5.0, tol: float = 1e-9) -> Finding:
+    r"""The law of :func:`figure_1_reach_law` as a finding, checked at every layout of the map's grid.
+
+    On the grid (leg 1 at 0, ``step_deg``) the law's condition (lambda_1 lambda_2 lambda_3 not
+    positive, X_1 not zero) is compared with :func:`home_reaches_self_motion` (the sign of the tilt computed from
+    K_1 and K_2, and Im K_1), layout by layout.
+
+    Examples
+    --------
+    >>> f = reach_finding()
+    >>> f.id, f.standing
+    ('aspects-reach-law', 'proved')
+    """
+    law = figure_1_reach_law()
+    if not law.holds:  # pragma: no cover - guards the proof
+        raise ArithmeticError(f"{law.title}: a step fails: {[s.title for s in law.steps if not s.holds]}")
+    axis = np.arange(-180.0, 180.0, float(step_deg))
+    T2, T3 = np.meshgrid(axis, axis)
+    theta = np.stack([np.zeros_like(T2), T2, T3], axis=-1)
+    rad = np.radians(theta)
+    distinct = _distinct_directions(rad)
+    lam = np.sin(rad[..., 2] - rad[..., 1]) * np.sin(rad[..., 0] - rad[..., 2]) * np.sin(rad[..., 1] - rad[..., 0])
+    x1 = figure_1_layout_factor(theta)
+    by_law = (lam <= tol) & (np.abs(x1) > tol)
+    direct = home_reaches_self_motion(theta, tol=tol)
+    if not np.array_equal(by_law[distinct], direct["reachable"][distinct]):  # pragma: no cover - guards the check
+        raise ArithmeticError("the reach law disagrees with the layout-plane computation")
+    n, yes, singular = int(distinct.sum()), int(by_law[distinct].sum()), int((np.abs(x1) <= tol)[distinct].sum())
+    return Finding(
+        id="aspects-reach-law",
+        statement=(r"A robot assembled as in Figure 1 can reach its self-motions without crossing a parallel singularity "
+                   r"exactly when $\lambda_1\lambda_2\lambda_3 \le 0$, with $\lambda_i = \sin(\theta_k - \theta_j)$ for "
+                   r"$(i, j, k)$ cyclic (the self-motions face up or stand vertical, $R_{33} \ge 0$), and Figure 1's pose"
+                   r" is not itself singular. Figure 1's pose is singular exactly when the lines of action of the three "
+                   r"horizontal actuators, through the vertices of the flat platform, have a common point: "
+                   r"$\operatorname{Im}K_1 = 0$, or $X_1 = 0$ in the general factorization of $\det\mathbf A$, a curve of"
+                   r" the layout plane and not a region. Where $\lambda_1\lambda_2\lambda_3 > 0$ the self-motions face "
+                   r"down and every path to them from Figure 1's pose crosses the vertical platform $R_{33} = 0$."),
+        scope="every layout with horizontal passive axes (three distinct leg directions, any edge), Figure 1's pose",
+        standing="proved",
+        method=f"{len(law.steps)} exact steps on the general layout, with the aspect theorem",
+        function="ppps.aspects.figure_1_reach_law",
+        checks=(f"on the {step_deg:g}° grid the law's condition agrees with the tilt and $\\operatorname{{Im}}K_1$ "
+                f"computed from $K_1$, $K_2$ at every one of the {n} layouts: yes at {yes}, Figure 1's pose "
+                f"singular at {singular}",))
 
 
 # ---------------------------------------------------------------------------

@@ -18,7 +18,7 @@ from .figures import COLORS, apply_style
 __all__ = ["layout_map_figure", "fundamental_domain_figure", "layout_sketch_figure", "latex_rows"]
 
 
-def layout_map_figure(the_map: dict, marks: dict, symmetry: dict | None = None):
+def layout_map_figure(the_map: dict, marks: dict, symmetry: dict | None = None, figure_1_factor=None):
     """The tilt R33 of the real self-motions over the layout plane, with named layouts marked.
 
     Parameters
@@ -33,6 +33,9 @@ def layout_map_figure(the_map: dict, marks: dict, symmetry: dict | None = None):
         From :func:`ppps.mechanism.layout_plane_symmetry`: the map is then drawn filled
         (``r33_filled``: layouts with two legs at one angle take the value of the same mechanism)
         and the fundamental domain is outlined.
+    figure_1_factor : array, optional
+        X_1 of :func:`ppps.aspects.figure_1_layout_factor` on the map's grid: its zero curve, where
+        Figure 1's pose is itself singular, is drawn dotted.
 
     Examples
     --------
@@ -58,6 +61,9 @@ def layout_map_figure(the_map: dict, marks: dict, symmetry: dict | None = None):
         ax.set_ylim(edges[0], edges[-1])
         corners = np.array(symmetry["vertices"] + (symmetry["vertices"][0],), dtype=float)
         ax.plot(corners[:, 0], corners[:, 1], color="k", lw=1.6, ls="--")
+    if figure_1_factor is not None:
+        ax.contour(the_map["theta2"], the_map["theta3"], figure_1_factor, levels=[0.0], colors="k",
+                   linestyles=":", linewidths=1.8)
     bar = fig.colorbar(mesh, ax=ax, shrink=0.85)
     bar.set_label(r"$R_{33} = \cos\beta$ of the real self-motions")
     key = _numbered_marks(ax, {label: layout_coordinates(angles) for label, angles in marks.items()})

@@ -1,5 +1,6 @@
 """Aspects (ppps.aspects): the count and its proof's certificate, labels of assembly modes, paths, findings."""
 import json
+import math
 import re
 import time
 
@@ -10,8 +11,10 @@ import sympy as sp
 import ppps
 from ppps import Design, paper_design
 from ppps import symbols as S
-from ppps.aspects import (aspect_findings, aspect_path, aspect_pieces, aspects, general_uniqueness_identity,
-                          grid_components, home_reaches_self_motion, hopf_grid, path_stays, vertical_transversality)
+from ppps.aspects import (aspect_findings, aspect_path, aspect_pieces, aspects, figure_1_layout_factor,
+                          figure_1_reach_law, general_uniqueness_identity, grid_components, home_reaches_self_motion,
+                          hopf_grid, path_stays, reach_finding, vertical_transversality)
+from ppps.singularity import jacobians
 from ppps.dkm import ACTUATED_NAMES
 
 DELTA = paper_design()
@@ -213,3 +216,42 @@ def test_cpu_per_layout():
     a = aspects(design, seed=1)
     spent = time.process_time() - start
     assert a.count == 4 and spent < 10, spent
+
+
+def test_reach_law_is_proved_and_agrees_on_random_layouts():
+    """The law (lambda_1 lambda_2 lambda_3 <= 0 and X_1 != 0) against the tilt and Im K_1 computed from K_1, K_2."""
+    law = figure_1_reach_law()
+    assert law.holds and len(law.steps) == 3, [(s.title, s.holds) for s in law.steps]
+    rng = np.random.default_rng(29)
+    angles = rng.uniform(-180, 180, size=(500, 3))
+    t = np.radians(angles)
+    lam = np.sin(t[:, 2] - t[:, 1]) * np.sin(t[:, 0] - t[:, 2]) * np.sin(t[:, 1] - t[:, 0])
+    x1 = figure_1_layout_factor(angles)
+    direct = home_reaches_self_motion(angles)
+    assert np.array_equal((lam <= 0) & (np.abs(x1) > 1e-9), direct["reachable"])
+    assert 0.2 < direct["reachable"].mean() < 0.8, direct["reachable"].mean()
+
+
+@pytest.mark.parametrize("angles", [(0, 120, -120), (0, 100, -130), (10, 75, 200), (0, 30, -120), (-40, 95, 170)])
+def test_figure_1_factor_is_det_A_at_the_flat_platform(angles):
+    """det A at q = (1, 0, 0, 0), from the design's own Jacobian, is (sqrt 3 / 4) e^3 X_1, for a non-unit edge too."""
+    d = Design(leg_angles_deg=angles, edge=sp.Rational(3, 2))
+    A, _ = jacobians(d)
+    at = dict(zip(S.quaternion, (1, 0, 0, 0)))
+    det = float(sp.N(d.field.numeric(sp.expand(A.subs(at).det()))))
+    expected = math.sqrt(3) / 4 * 1.5**3 * float(figure_1_layout_factor([angles])[0])
+    assert abs(det - expected) < 1e-9, (angles, det, expected)
+
+
+def test_reach_finding_counts_the_grid():
+    f = reach_finding(10.0)
+    assert f.standing == "proved" and f.function == "ppps.aspects.figure_1_reach_law"
+    n, yes, singular = (int(x) for x in re.findall(r"(\d+) layouts: yes at (\d+), Figure 1's pose singular at (\d+)",
+                                                   f.checks[0])[0])
+    axis = np.arange(-180.0, 180.0, 10.0)
+    T2, T3 = np.meshgrid(axis, axis)
+    theta = np.stack([np.zeros_like(T2), T2, T3], axis=-1).reshape(-1, 3)
+    ok = (theta[:, 1] % 360 != 0) & (theta[:, 2] % 360 != 0) & ((theta[:, 2] - theta[:, 1]) % 360 != 0)
+    r = home_reaches_self_motion(theta[ok])
+    assert (n, yes, singular) == (int(ok.sum()), int(r["reachable"].sum()), int(r["home_singular"].sum()))
+    assert singular > 0 and 0 < yes < n

@@ -55,6 +55,22 @@ def test_results_json_validates_against_its_schema(book):
     assert data["packages"]["sympy"] and data["git"]["commit"]
 
 
+def test_results_json_urls_open_the_section_that_shows_each_result(book):
+    """Every item's and finding's url is page.html#id of an element of the built site."""
+    data = json.loads((HTML / "results.json").read_text())
+    ids = {}
+    for entry in data["items"] + data["findings"]:
+        if entry["run"] is None:
+            assert entry["url"] is None, entry["id"]
+            continue
+        page, _, target = entry["url"].partition("#")
+        assert page == f"{entry['run']}.html" and (HTML / page).exists(), (entry["id"], entry["url"])
+        if page not in ids:
+            ids[page] = set(re.findall(r'\bid="([^"]+)"', (HTML / page).read_text()))
+        assert target in ids[page], (entry["id"], entry["url"], entry["anchor"])
+    assert sum("#" in e["url"] for e in data["findings"]) == len(data["findings"])
+
+
 def test_reproducibility_appendix_lists_runs_and_versions(book):
     html = (HTML / "reproducibility.html").read_text()
     for r in load_plan():

@@ -190,6 +190,13 @@ def test_no_box_title_ends_a_page(built_pdf, pages):
     assert bad == [], f"pages ending with a box's title: {bad[:8]}"
 
 
+def test_the_runs_table_follows_its_text(pages):
+    """The reproducibility appendix's runs table, longer than a page, starts on the page of its text."""
+    intro = [k for k, p in enumerate(pages) if "Each chapter is a papermill" in _flat(p)]
+    caption = [k for k, p in enumerate(pages) if "Every run of the build" in _flat(p)]
+    assert len(intro) == 1 and len(caption) == 1 and caption == intro, f"text on {intro}, table caption on {caption}"
+
+
 def test_chapters_and_figures_are_numbered(text):
     flat = _flat(text)
     for n, title in enumerate(_numbered_chapter_titles()[:4], start=1):

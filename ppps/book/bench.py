@@ -217,7 +217,9 @@ def measure_findings() -> list[dict]:
                ("DKM structure: the layout-plane theorem", dkm_structure.layout_plane_theorem.__wrapped__.__wrapped__),
                ("mechanisms: the operations' identities", mechanism.group_action_identities.__wrapped__.__wrapped__),
                ("aspects: the identities for every layout", lambda: (aspects.general_uniqueness_identity.__wrapped__.__wrapped__(),
-                                                                    aspects.vertical_transversality.__wrapped__.__wrapped__()))]
+                                                                    aspects.vertical_transversality.__wrapped__.__wrapped__())),
+               ("aspects: the law of reaching a self-motion from Figure 1, with its grid check",
+                lambda: (aspects.figure_1_reach_law.__wrapped__.__wrapped__(), aspects.reach_finding()))]
     rows = [timed(name, None, f) for name, f in general]
     for angles in FINDINGS_LAYOUTS:
         d = ppps.Design(leg_angles_deg=angles)

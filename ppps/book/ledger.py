@@ -25,7 +25,7 @@ from .record import (BUDGET_VERDICT, _escape_markdown, _latex_of, first_sentence
 from ..typeset import break_tex
 from .plan import book_runs
 
-__all__ = ["collect", "collect_findings", "findings_markdown", "write_pages", "write_results", "ledger_markdown", "key_results_markdown",
+__all__ = ["collect", "collect_findings", "page_url", "findings_markdown", "write_pages", "write_results", "ledger_markdown", "key_results_markdown",
            "verdict_definitions_markdown", "RESULTS_SCHEMA", "KEY_PACKAGES", "NOT_CHECKED", "INPUT_LABEL", "slip"]
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -533,6 +533,26 @@ def write_pages(runs, outcomes=None) -> list[str]:
     return missing
 
 
+def page_url(run: str | None, anchor: str | None) -> str | None:
+    """Where a result is shown, relative to the site's root: ``page.html#id``.
+
+    ``anchor`` is a Sphinx label; the HTML id is the label as docutils writes ids (a label that
+    starts with digits loses them: ``03-parallel-singularities-aspects`` is the id
+    ``parallel-singularities-aspects``).
+
+    Examples
+    --------
+    >>> page_url("03-parallel-singularities", "03-parallel-singularities-aspects")
+    '03-parallel-singularities.html#parallel-singularities-aspects'
+    >>> page_url("atlas", None), page_url(None, None)
+    ('atlas.html', None)
+    """
+    from docutils.nodes import make_id
+    if not run:
+        return None
+    return f"{run}.html" + (f"#{make_id(anchor)}" if anchor else "")
+
+
 def results(runs) -> dict:
     """The content of ``results.json`` (see ``ppps/book/results.schema.json``)."""
     sidecars = _load_records(runs)
@@ -547,9 +567,10 @@ def results(runs) -> dict:
         "python": platform.python_version(),
         "packages": _versions(),
         "runs": _run_table(runs, sidecars),
-        "items": collect(book_runs(runs)),
-        "findings": [{k: f[k] for k in ("id", "statement", "scope", "standing", "method", "function", "checks",
-                                        "anchor", "run")} for f in collect_findings(book_runs(runs))],
+        "items": [dict(it, url=page_url(it["run"], it["anchor"])) for it in collect(book_runs(runs))],
+        "findings": [dict({k: f[k] for k in ("id", "statement", "scope", "standing", "method", "function", "checks",
+                                             "anchor", "run")}, url=page_url(f["run"], f["anchor"]))
+                     for f in collect_findings(book_runs(runs))],
         "atlas": importlib.import_module(".atlas_records", __package__).atlas_entries(book_runs(runs)),
     }
 

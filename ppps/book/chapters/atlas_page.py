@@ -95,15 +95,17 @@ def galois_sentence(n_v4: int, n_d4: int, groups_seen: dict, u_verdict: str) -> 
             + f". For the U-shaped claim chapter 2 records the verdict *{u_verdict}*.")
 
 
-def reach_sentence(yes, no, step_deg: float, reach: dict, valid) -> str:
-    """Which designs reach a self-motion from Figure 1's assembly, and where on the grid."""
-    return (f"A robot assembled as in Figure 1 reaches a self-motion without crossing a parallel singularity for "
-            f"{design_names(yes)}"
-            + (f", and cannot for {design_names(no)}: their self-motions face down, and every path from Figure 1's pose "
-               "to them passes through a vertical platform, singular for every layout" if no else "")
-            + f". Over the {step_deg:g}° grid the answer is yes exactly where $R_{{33}} \\geq 0$ (the blue half of the "
-            f"map and its black lines), at {int((reach['reachable'] & valid).sum())} of the {int(valid.sum())} layouts, "
-            f"except at the {int((reach['home_singular'] & valid).sum())} where Figure 1's pose is itself singular.")
+def reach_sentence(yes, no) -> str:
+    """Which designs of the atlas reach a self-motion from Figure 1's assembly (their pages' exact answers)."""
+    down = ("their self-motions face down, and every path from Figure 1's pose to them passes through a vertical "
+            "platform, singular for every layout")
+    if yes:
+        text = ("A robot assembled as in Figure 1 reaches a self-motion without crossing a parallel singularity for "
+                + design_names(yes) + (f", and cannot for {design_names(no)}: {down}" if no else ""))
+    else:
+        text = ("For no design of this atlas can a robot assembled as in Figure 1 reach a self-motion without crossing "
+                f"a parallel singularity: for {design_names(no)} {down}")
+    return text + ". The law below says where on the layout plane the answer is yes, and why."
 
 
 def turned_sentence(r: dict) -> str:
@@ -151,8 +153,9 @@ def summary(records, n_mechanisms: int, sym: dict, step_deg: float, on_home, mot
             + ("* The direct kinematics is solved by square roots for every layout: nested ($D_4$) unless two passive "
                "axes are parallel ($V_4$).\n" if layouts_proved else
                "* Whether every layout's direct kinematics is solved by square roots was not established.\n")
-            + f"* A robot assembled as in Figure 1 reaches a self-motion without crossing a singularity for "
-            f"{design_names(yes)} only.\n")
+            + "* A robot assembled as in Figure 1 reaches its self-motions without crossing a singularity exactly when "
+            "$\\lambda_1\\lambda_2\\lambda_3 \\le 0$ and Figure 1's pose is not itself singular (proved for every layout): "
+            + (f"in this atlas for {design_names(yes)} only.\n" if yes else "for no design of this atlas.\n"))
 
 
 #: The atlas's sentence where no design is a turned copy of another.
