@@ -439,6 +439,41 @@ def perturbation_text(studies: dict, finite_counts, at_zero: dict) -> str:
     return " ".join(parts)
 
 
+def numerical_miss_remark(studies: dict, finite_counts, at_zero: dict) -> str:
+    """The remark on the paper's "numerical solvers may miss the self-motion", from the perturbation study.
+
+    The growth of the condition number is the slope of its logarithm against that of ε over the isolated
+    modes of the direction where it grows most; the tolerance's reach is the largest ε at which the solver
+    reports a self-motion; the last clause reads the polynomial at ε = 0.
+    """
+    growth = None
+    for label, recs in studies.items():
+        pts = [(r["eps"], max(r["conditions"])) for r in recs if not r["positive_dimensional"] and r["conditions"]]
+        if len(pts) >= 3:
+            slope = -np.polyfit(np.log10([e for e, _ in pts]), np.log10([c for _, c in pts]), 1)[0]
+            if slope > 0.5 and (growth is None or slope > growth[0]):
+                growth = (slope, label)
+    flagged = max([r["eps"] for recs in studies.values() for r in recs if r["positive_dimensional"]], default=None)
+    coef = float(np.abs(at_zero["coefficients"]).max())
+    parts = [f"Near the conditions the DKM has {' or '.join(number_word(n) for n in finite_counts)} isolated real "
+             "solutions"]
+    if growth:
+        p = round(growth[0]) if abs(growth[0] - round(growth[0])) < 0.15 else round(growth[0], 1)
+        power = "\\varepsilon" if p == 1 else f"\\varepsilon^{{{p}}}"
+        where = growth[1].split(": ", 1)[-1]
+        parts[0] += (f", some ill-conditioned (the largest condition number grows like $1/{power}$ when "
+                     f"{where})")
+    parts[0] += ", and the roots of the polynomial show no trace of the family"
+    if flagged is not None:
+        parts.append("a tolerance-based test errs the other way and reports a self-motion for "
+                     f"$\\varepsilon \\le {epsilon_tex(flagged)}$, where the exact solution set is finite")
+    if coef == 0:
+        parts.append("and at exactly representable inputs such as the home values the conditions hold exactly in "
+                     "floating point, so a polynomial-based solver meets an identically zero polynomial rather than "
+                     "missing the self-motion")
+    return "Loosely worded: a numerical solver does not only miss the self-motion. " + "; ".join(parts) + "."
+
+
 def map_text(slices: list, agree: int, n_agree: int, base_count: int) -> str:
     """The two solution maps in words: the share of each count, the scalar check, the common point."""
     n = len(slices[0]["u"])
@@ -551,16 +586,7 @@ PRINTED = {
                "mode (as is its half-turn about $z$), apart from the family of flipped platforms $q_1 = q_4 = 0$, "
                "$q_2^2 + q_3^2 = 1$ that Figure 2 shows."),
     "claim-numerical-miss": dict(
-        reason="Just off the conditions the solvers see finite solution sets with no trace of the family.",
-        remark="Loosely worded: a numerical solver does not only miss the self-motion, it can also report one that is "
-               "not there (a tolerance-based test), and at exactly representable inputs such as the home values the "
-               "conditions are met exactly. "
-               "Near the conditions the DKM has 2 or 4 isolated real solutions, some ill-conditioned (the condition "
-               "number grows like $1/\\varepsilon^2$ when the heights differ by $\\varepsilon$), and a root finder shows "
-               "no trace of the family; a tolerance-based test errs the other way (it reports a self-motion for heights "
-               "within about $10^{-5}$); and at exactly representable inputs such as the home values the conditions "
-               "hold exactly in floating point, where a polynomial-based solver meets an identically zero polynomial "
-               "rather than missing the self-motion"),
+        reason="Just off the conditions the solvers see finite solution sets with no trace of the family."),
 }
 
 
