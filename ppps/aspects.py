@@ -1153,13 +1153,13 @@ def figure_1_reach_law():
     ok2 = _zero(sp.expand(M.det()) - im_K1, circ)
     steps.append(_step(
         "the horizontal lines of action",
-        r"The horizontal actuated joint of leg $i$ pushes the vertex $\mathbf C_i$ along $\mathbf n_i$, so its line "
-        r"of action is $\mathbf u_i\cdot\mathbf x = \mathbf u_i\cdot\mathbf C_i$ in plan view. For the flat "
-        r"platform placed anywhere, $\mathbf C_i = \mathbf V_i + \mathbf P$, the determinant of the three lines is "
-        r"$\operatorname{Im}K_1$ (the position drops out because $\sum_i \lambda_i \mathbf u_i = 0$): Figure 1's "
-        r"pose is singular exactly when the three lines have a common point, about which the platform can start to "
-        r"turn with every horizontal actuator locked.",
-        r"\det\begin{bmatrix} c_i & s_i & \mathbf u_i\cdot(\mathbf V_i + \mathbf P)\end{bmatrix}_{i = 1, 2, 3}"
+        r"The horizontal actuated joint of leg $i$ pushes the vertex $\mathbf C_i$ along $n_i$, so its line of "
+        r"action is $\{p : u_i\cdot p = u_i\cdot\mathbf C_i\}$ in plan view, $u_i = (c_i, s_i)$ the direction of the "
+        r"passive axis. For the flat platform placed anywhere, $\mathbf C_i = \mathbf V_i + \mathbf P$, the "
+        r"determinant of the three lines is $\operatorname{Im}K_1$ (the position drops out because "
+        r"$\sum_i \lambda_i u_i = 0$): Figure 1's pose is singular exactly when the three lines have a common point, "
+        r"about which the platform can start to turn with every horizontal actuator locked.",
+        r"\det\begin{bmatrix} c_i & s_i & u_i\cdot(\mathbf V_i + \mathbf P)\end{bmatrix}_{i = 1, 2, 3}"
         r" = \operatorname{Im} K_1 \quad\text{for every } \mathbf P", ok2,
         r"reduction modulo $c_i^2 + s_i^2 = 1$, with the position $(p_x, p_y)$ as symbols"))
     lam = sp.expand(G.lam[0] * G.lam[1] * G.lam[2])
