@@ -907,6 +907,15 @@ def _design_statement(st: DKMStructure) -> str:
     return head + body + tail + "."
 
 
+def _lemma_check(lem) -> str:
+    """A lemma as one check of a finding, ``name: statement``, the statement's first word in lower case
+    (the check follows others in one sentence)."""
+    text = lem.statement
+    if len(text) > 1 and text[0].isupper() and text[1].islower():
+        text = text[0].lower() + text[1:]
+    return f"{lem.name}: {text}"
+
+
 def dkm_structure_findings(designs, seed: int = DEFAULT_SEED, samples: int = DEFAULT_SAMPLES) -> list:
     """The findings of the DKM structure: for every layout, for each design given, and the U-shaped claim.
 
@@ -940,14 +949,14 @@ def dkm_structure_findings(designs, seed: int = DEFAULT_SEED, samples: int = DEF
                 "square roots: the Galois group of the four assembly modes over the field of the actuated values lies "
                 "in " + GROUP_WORDS["D4"] + ", so a chain of two quadratic equations gives every kept joint.",
                 "every layout of three horizontal passive axes, any platform edge, generic actuated values",
-                standing, method, fn, checks=tuple(f"{lem.name}: {lem.statement}" for lem in theorem.lemmas[:1])),
+                standing, method, fn, checks=tuple(_lemma_check(lem) for lem in theorem.lemmas[:1])),
         Finding("dkm-nesting-parallel-axes",
                 "The Galois group of the assembly modes is " + GROUP_WORDS["D4"] + " (nested square roots, every kept "
                 "joint's quartic irreducible) unless two passive axes are parallel; then it is " + GROUP_WORDS["V4"]
                 + " (two independent square roots), the quartic in the third leg's passive joint is the square of a "
                 "quadratic and the quartics in the other two are irreducible.",
                 "every layout (leg 1 at 0°, legs 2 and 3 anywhere), any edge, generic actuated values",
-                standing, method, fn, checks=tuple(f"{lem.name}: {lem.statement}" for lem in theorem.lemmas[1:])),
+                standing, method, fn, checks=tuple(_lemma_check(lem) for lem in theorem.lemmas[1:])),
     ]
     for d in designs:
         st = dkm_structure(d, seed, samples)

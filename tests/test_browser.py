@@ -252,6 +252,7 @@ def visits(browser, server):
             "text": page.evaluate(_VISIBLE_TEXT),
             "animations": _play_animations(page),
             "dropdown_titles": {1280: page.evaluate(_DROPDOWN_TITLES)},
+            "punctuation_starts_line": {1280: page.evaluate(_PUNCTUATION_STARTS_LINE)},
         }
         stem = name[:-len(".html")].replace("/", "-")  # variants/legs90.html: variants-legs90
         shots = [_screenshot(page, stem)]
@@ -260,6 +261,7 @@ def visits(browser, server):
             page.evaluate(_SETTLE)
             overflowing[width] = page.evaluate(_OVERFLOWING)
             info["dropdown_titles"][width] = page.evaluate(_DROPDOWN_TITLES)
+            info["punctuation_starts_line"][width] = page.evaluate(_PUNCTUATION_STARTS_LINE)
             shots.append(_screenshot(page, f"{stem}-{width}"))
         info["overflow"] = overflowing
         info["screenshots"] = shots
@@ -267,6 +269,22 @@ def visits(browser, server):
         results[name] = info
         v.close()
     return results
+
+
+#: Inline formulas whose punctuation (full stop, comma, ...) starts the next line: [text around it, ...].
+_PUNCTUATION_STARTS_LINE = """() => {
+  const out = [];
+  for (const t of document.querySelectorAll("mjx-container:not([display='true'])")) {
+    const m = t.parentElement && t.parentElement.matches("span.math") ? t.parentElement : t;
+    const n = m.nextSibling;
+    if (!n || n.nodeType !== Node.TEXT_NODE || !/^[.,;:)]/.test(n.data) || !m.getClientRects().length) continue;
+    const r = document.createRange(); r.setStart(n, 0); r.setEnd(n, 1);
+    const p = r.getBoundingClientRect(), b = m.getBoundingClientRect();
+    if (p.height && (p.top + p.bottom) / 2 > b.bottom)
+      out.push((m.parentElement.textContent || "").replace(/\\s+/g, " ").slice(0, 80));
+  }
+  return out;
+}"""
 
 
 #: The title bar of each closed dropdown (a derivation step by step): its text and height in px.  A title too long
@@ -336,6 +354,14 @@ def test_nothing_is_wider_than_the_text_column(overflow):
                 bad[f"{name} at {width} px"] = items
     report = "\n".join(f"{n}: {len(i)} element(s)\n  " + "\n  ".join(i[:15]) for n, i in bad.items())
     assert not bad, "elements wider than the text column:\n" + report
+
+
+def test_no_line_starts_with_the_punctuation_after_a_formula(visits):
+    """At 1280 and 800 px the full stop, comma, ... after an inline formula stays on the formula's line."""
+    bad = {f"{name} at {w} px": found for name, info in visits.items()
+           for w, found in info["punctuation_starts_line"].items() if found}
+    assert not bad, "a line starts with the punctuation after a formula:\n" + "\n".join(
+        f"{n}: " + "; ".join(v[:4]) for n, v in bad.items())
 
 
 def test_the_overflow_check_tells_a_wide_formula_from_a_fitting_one(browser, tmp_path, tools):

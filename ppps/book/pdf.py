@@ -56,7 +56,8 @@ class PdfError(RuntimeError):
 def _key() -> str:
     h = hashlib.sha256(html_key().encode())
     h.update(Path(__file__).read_bytes())
-    h.update((Path(__file__).parent / "assets" / "ppps-book.css").read_bytes())
+    for asset in sorted((Path(__file__).parent / "assets").iterdir()):  # the style sheet and the page script
+        h.update(asset.read_bytes())
     h.update(book_facts()["commit"].encode())
     return h.hexdigest()
 

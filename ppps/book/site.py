@@ -27,6 +27,7 @@ PDF_NAME = "3ppps-self-motion-study.pdf"
 ASSETS = Path(__file__).parent / "assets"
 PLOTLY_JS = "ppps/plotly.min.js"
 CSS = "ppps/ppps-book.css"
+MATH_PUNCTUATION_JS = "ppps/ppps-math-punctuation.js"
 
 
 def repository_url(config: Path = ROOT / "_config.yml") -> str:
@@ -79,17 +80,20 @@ def _config_inited(app, config):
 
 
 def _builder_inited(app):
-    """Copy the style sheet and plotly.min.js to a static folder outside ``book/`` and serve it."""
+    """Copy the style sheet, the script that keeps a formula with its punctuation, and plotly.min.js to a
+    static folder outside ``book/`` and serve them."""
     import plotly
 
     folder = Path(app.doctreedir).parent / "ppps-assets"
     (folder / "ppps").mkdir(parents=True, exist_ok=True)
     for src, dest in ((Path(plotly.__file__).parent / "package_data" / "plotly.min.js", folder / PLOTLY_JS),
-                      (ASSETS / "ppps-book.css", folder / CSS)):
+                      (ASSETS / "ppps-book.css", folder / CSS),
+                      (ASSETS / "ppps-math-punctuation.js", folder / MATH_PUNCTUATION_JS)):
         if not dest.exists() or dest.read_bytes() != src.read_bytes():
             shutil.copyfile(src, dest)
     app.config.html_static_path.append(str(folder))
     app.add_css_file(CSS)
+    app.add_js_file(MATH_PUNCTUATION_JS)
 
 
 def _page_context(app, pagename, templatename, context, doctree):

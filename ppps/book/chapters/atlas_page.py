@@ -126,11 +126,11 @@ def edge_sentence(a: dict, b: dict, cmp: dict) -> str:
     changed = [name for name, ok in cmp["same"].items() if not ok]
     radii = cmp["radius_ratios"]
     return (f"*{a['name']}* (edge {number_text(a['edge'])}) and *{b['name']}* (edge {number_text(b['edge'])}), "
-            f"edge ratio $k = {sp.latex(cmp['k'])}$. Unchanged: {', '.join(kept) or 'nothing'}"
+            f"edge ratio $e'/e = {sp.latex(cmp['k'])}$. Unchanged: {', '.join(kept) or 'nothing'}"
             + (f"; changed: {', '.join(changed)}" if changed else "") + ". The constant of $\\det\\mathbf{A}$ is "
-            f"multiplied by ${sp.latex(cmp['det_constant_ratio'])}$" + (r", which is $k^3$" if cmp["det_constant_k3"] else "")
+            f"multiplied by ${sp.latex(cmp['det_constant_ratio'])}$" + (r", which is $(e'/e)^3$" if cmp["det_constant_k3"] else "")
             + ". Every self-motion component of the larger design "
-            + ("is the smaller one's with every actuated joint scaled by $k$" if cmp["generators_scale"] else
+            + ("is the smaller one's with every actuated joint scaled by $e'/e$" if cmp["generators_scale"] else
                "is **not** obtained from the smaller one's by scaling the joints")
             + (f", and the fixed centrodes' radii are multiplied by {scientific(float(np.mean(radii)))}" if radii else "")
             + ".")
