@@ -271,16 +271,22 @@ def visits(browser, server):
     return results
 
 
-#: Inline formulas whose punctuation (full stop, comma, ...) starts the next line: [text around it, ...].
+#: Inline formulas whose punctuation (full stop, comma, ...) starts the next line, or whose opening bracket
+#: ends the line before: [text around it, ...].
 _PUNCTUATION_STARTS_LINE = """() => {
   const out = [];
+  const rect = (node, start) => { const r = document.createRange(); r.setStart(node, start); r.setEnd(node, start + 1);
+                                  return r.getBoundingClientRect(); };
   for (const t of document.querySelectorAll("mjx-container:not([display='true'])")) {
     const m = t.parentElement && t.parentElement.matches("span.math") ? t.parentElement : t;
-    const n = m.nextSibling;
-    if (!n || n.nodeType !== Node.TEXT_NODE || !/^[.,;:)]/.test(n.data) || !m.getClientRects().length) continue;
-    const r = document.createRange(); r.setStart(n, 0); r.setEnd(n, 1);
-    const p = r.getBoundingClientRect(), b = m.getBoundingClientRect();
-    if (p.height && (p.top + p.bottom) / 2 > b.bottom)
+    if (!m.getClientRects().length) continue;
+    const wrap = m.parentElement.classList.contains("ppps-math-punctuation") ? m.parentElement : null;
+    const b = m.getBoundingClientRect();
+    const n = m.nextSibling || (wrap && wrap.nextSibling), v = m.previousSibling || (wrap && wrap.previousSibling);
+    const after = n && n.nodeType === Node.TEXT_NODE && /^[.,;:)]/.test(n.data) ? rect(n, 0) : null;
+    const before = v && v.nodeType === Node.TEXT_NODE && /[(]$/.test(v.data) ? rect(v, v.data.length - 1) : null;
+    if ((after && after.height && (after.top + after.bottom) / 2 > b.bottom)
+        || (before && before.height && (before.top + before.bottom) / 2 < b.top))
       out.push((m.parentElement.textContent || "").replace(/\\s+/g, " ").slice(0, 80));
   }
   return out;
@@ -357,7 +363,8 @@ def test_nothing_is_wider_than_the_text_column(overflow):
 
 
 def test_no_line_starts_with_the_punctuation_after_a_formula(visits):
-    """At 1280 and 800 px the full stop, comma, ... after an inline formula stays on the formula's line."""
+    """At 1280 and 800 px the full stop, comma, ... after an inline formula, and the bracket before it, stay on the
+    formula's line."""
     bad = {f"{name} at {w} px": found for name, info in visits.items()
            for w, found in info["punctuation_starts_line"].items() if found}
     assert not bad, "a line starts with the punctuation after a formula:\n" + "\n".join(

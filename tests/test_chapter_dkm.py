@@ -150,7 +150,36 @@ def test_wording_functions_say_what_the_numbers_say():
     assert "$R_{33} = -1$" in words.posture_text(-1.0, "flipped", False)
     assert "cannot reach" in words.posture_text(-1.0, "flipped", False)
     assert "can reach" in words.posture_text(0.5, "tilted", False)
-    assert set(words.PRINTED) >= {"eq-18", "claim-dkm-quartic", "fig-2", "claim-numerical-miss"}
+    assert set(words.PRINTED) >= {"eq-18", "fig-2", "claim-numerical-miss"}
+
+
+def test_the_remarks_on_the_print_follow_the_results():
+    """The reasons and remarks of the verdicts against the print are generated from what the page computed."""
+    eps = [1e-1, 1e-2, 1e-3, 1e-4, 1e-5]
+    heights = [dict(eps=e, positive_dimensional=e < 2e-5, conditions=[3.0] if e < 2e-5 else [6.0 / e**3], count=4)
+               for e in eps]
+    flat = [dict(eps=e, positive_dimensional=False, conditions=[3.4], count=2) for e in eps]
+    studies = {"heights: $\\rho_{1z}=\\varepsilon$": heights, "concurrency: $\\rho_{1y}=\\varepsilon$": flat}
+    text = words.numerical_miss_remark(studies, [2, 4], dict(coefficients=[0.0, 0.0]))
+    assert "two or four" in text and "$1/\\varepsilon^{3}$ when $\\rho_{1z}=\\varepsilon$" in text, text
+    assert "$\\varepsilon \\le 10^{-5}$" in text and "identically zero polynomial" in text, text
+    calm = words.numerical_miss_remark({"concurrency: x": flat}, [2], dict(coefficients=[1.0]))
+    assert "ill-conditioned" not in calm and "tolerance" not in calm and "identically zero" not in calm, calm
+    exact = dict(kind="flipped", geometry=dict(centre_radius2=sp.Rational(4, 3), fixed_centrode_radius2=sp.Rational(16, 3),
+                                               moving_centrode_radius2=sp.Rational(4, 3), circumradius2=sp.Rational(4, 3)))
+    assert "$r = \\frac{2 \\sqrt{3}}{3}$" in words.cardanic_reason(exact) and words.cardanic_derived(exact).endswith(
+        "r=\\frac{2 \\sqrt{3}}{3}")
+    assert "(here 120°)" in words.concurrent_axes_remark(dict(directed=[120, 120, 120], lines=[60, 60, 60]))
+    P = sp.Poly(S.rho1x**4 + 1, S.rho1x)
+    assert "degree 4" in words.quartic_reason(P, 9 * S.rho1z**2, dict(matched=7)) and "all 7" in words.quartic_reason(
+        P, 9 * S.rho1z**2, dict(matched=7))
+    home = dict(isolated=[dict(exact=dict(x=2, q1=1, q2=0, q3=0, q4=0), is_home=True),
+                          dict(exact=dict(x=-2, q1=0, q2=0, q3=0, q4=1), is_home=False)],
+                home_pose={}, home_isolated=True,
+                families=[dict(r33=[-1.0], basis=[S.x - 1, S.q1, S.q2**2 + S.q3**2 - 1])])
+    text = words.fig2_remark(home)
+    assert "$x = 2,\\ q = (1, 0, 0, 0)$" in text and "the half-turn about $z$" in text, text
+    assert "q_{1} = 0" in text and "x - 1" not in text, text
 
 
 def test_the_closing_sentence_on_the_paper_follows_the_results():

@@ -555,11 +555,6 @@ def exact_family_intro(branch: str) -> str:
 PRINTED = {
     "eq-18": dict(reason="Each squared distance condition reduces to zero modulo the unit norm once the joints are "
                          "written as functions of the pose."),
-    "claim-dkm-quartic": dict(
-        reason="The eliminated polynomial has degree four in $\\rho_{1x}$, with no extraneous factor, and its four "
-               "roots are the four modes' $\\rho_{1x}$ wherever four real modes exist; its leading coefficient, "
-               "$9$ times the square of $\\rho_{1z}^2+\\rho_{2z}^2+\\rho_{3z}^2-\\rho_{1z}\\rho_{2z}-\\rho_{1z}\\rho_{3z}"
-               "-\\rho_{2z}\\rho_{3z}$, vanishes at equal heights, where the quartic degenerates as the paper says."),
     "claim-quadratic-vanishes": dict(reason="Every coefficient is $\\Sigma^2$ times a cofactor, so all vanish on $\\Sigma = 0$."),
     "claim-self-motion-conditions": dict(
         reason="One component, whose reduced Groebner basis equals that of the three printed conditions."),
@@ -567,27 +562,72 @@ PRINTED = {
         reason="At $\\rho_{iy}=\\rho_{iz}=0$ the exact solution set contains a one-parameter family of flipped platforms."),
     "claim-concurrent-axes": dict(
         reason="The concurrency condition is a nonzero multiple of $\\rho_{1y}+\\rho_{2y}+\\rho_{3y}$ and a "
-               "generator of the self-motion component.",
-        remark="Loosely worded: concurrency is necessary but not sufficient (the heights must also be equal), and the "
-               "angle $2\\pi/3$ is the directed angle between the axes' directions, which holds for every input of "
-               "this design (as lines they meet at $60^\\circ$). The axes meet in one point exactly when "
-               "$\\rho_{1y}+\\rho_{2y}+\\rho_{3y} = 0$, and only the flipped platform moves (the upright assembly "
-               "modes with the same inputs are isolated)"),
-    "claim-cardanic": dict(
-        reason="Exactly on the flipped family, the centroid circles $O$ at distance $r$ and the instantaneous centre "
-               "stays at $2r$ from $O$ and at $r$ from the centroid in the platform, $r=e/\\sqrt3$."),
+               "generator of the self-motion component."),
     "fig-2": dict(
         reason="The paper's source has no image for Figure 2; it is regenerated: the postures are drawn from the computed family at the "
                "home actuated values $\\rho_{iy}=\\rho_{iz}=0$ of §2.2, where the flipped platforms ($q_1=q_4=0$) "
-               "are assembly modes, and they match the caption's Cardanic motion.",
-        remark="The paper uses \"home\" for two things: the pose of Figure 1 ($x = 1/\\sqrt3$, $q = (1, 0, 0, 0)$) "
-               "and the actuated values $\\rho_{iy}=\\rho_{iz}=0$ of §2.2; Figure 2's motion starts from the second, "
-               "not from the first. At those actuated values the upright pose of Figure 1 is an isolated assembly "
-               "mode (as is its half-turn about $z$), apart from the family of flipped platforms $q_1 = q_4 = 0$, "
-               "$q_2^2 + q_3^2 = 1$ that Figure 2 shows."),
+               "are assembly modes, and they match the caption's Cardanic motion."),
     "claim-numerical-miss": dict(
         reason="Just off the conditions the solvers see finite solution sets with no trace of the family."),
 }
+
+
+def quartic_reason(P, lead, roots: dict) -> str:
+    """Why the degree-four claim holds: the polynomial's degree, its roots against the modes, its leading coefficient."""
+    lc = sp.factor(lead)
+    return (f"The eliminated polynomial has degree {P.degree()} in $\\rho_{{1x}}$, with no extraneous factor, and its "
+            f"roots are the modes' $\\rho_{{1x}}$ in all {roots['matched']} random cases with four real modes; its "
+            f"leading coefficient, ${sp.latex(lc)}$, vanishes at equal heights, where the quartic degenerates as the "
+            "paper says.")
+
+
+def cardanic_reason(exact: dict) -> str:
+    """Why the Cardanic claim holds: the exact radii of the family's circles (:func:`ppps.selfmotion.exact_cardanic_motion`)."""
+    g = exact["geometry"]
+    r = sp.sqrt(g["centre_radius2"])
+    return (f"Exactly on the {exact['kind']} family the centroid moves on the circle of radius $r = {sp.latex(r)}$ about "
+            f"$O$; the instantaneous centre stays at ${sp.latex(sp.sqrt(g['fixed_centrode_radius2']))}$ from $O$ and "
+            f"at ${sp.latex(sp.sqrt(g['moving_centrode_radius2']))}$ from the centroid in the platform, and the "
+            f"platform's circumradius is ${sp.latex(sp.sqrt(g['circumradius2']))}$.")
+
+
+def cardanic_derived(exact: dict) -> str:
+    """The Cardanic identities as one line of LaTeX, with the family's radius."""
+    r = sp.sqrt(exact["geometry"]["centre_radius2"])
+    return rf"|G-O|=r,\ |I-O|=2r,\ |\mathbf R^T(I-\mathbf P)-\mathbf V_G|=r,\ r={sp.latex(r)}"
+
+
+def concurrent_axes_remark(axes: dict) -> str:
+    """The remark on the paper's concurrency sentence, with the angles between this design's axes."""
+    directed = sorted({int(a) if float(a).is_integer() else float(a) for a in axes["directed"]})
+    lines = sorted({int(a) if float(a).is_integer() else float(a) for a in axes["lines"]})
+    angle = " and ".join(f"{a}°" for a in directed)
+    return ("Loosely worded: concurrency is necessary but not sufficient (the heights must also be equal), and the "
+            f"angle $2\\pi/3$ is the directed angle between the axes' directions (here {angle}), a property of the "
+            "design that holds for every input; as lines they meet at " + " and ".join(f"{a}°" for a in lines)
+            + ". The axes meet in one point exactly when $\\rho_{1y}+\\rho_{2y}+\\rho_{3y} = 0$, and only the flipped "
+            "platform moves (the upright assembly modes with the same inputs are isolated)")
+
+
+def fig2_remark(home: dict) -> str:
+    """The remark on Figure 2's "home", from the exact solution set at the home actuated values
+    (:func:`ppps.selfmotion.home_solution_set`): Figure 1's pose, the other isolated modes, the family's equations."""
+    from ppps import symbols as S
+    from .orientations import orientation_name
+    q_names = ("q1", "q2", "q3", "q4")
+    pose = next((m["exact"] for m in home["isolated"] if m["is_home"]), home["home_pose"])
+    others = [orientation_name(tuple(m["exact"][k] for k in q_names)) for m in home["isolated"] if not m["is_home"]]
+    flipped = [f for f in home["families"] if f["r33"] and all(abs(r + 1) < 1e-9 for r in f["r33"])]
+    family = (", apart from the family of flipped platforms $"
+              + r",\ ".join(sp.latex(b) + " = 0" for b in flipped[0]["basis"] if not b.free_symbols & {S.x, S.y, S.z})
+              + "$ that Figure 2 shows" if flipped else "")
+    others_text = ("" if not others else f" (so is the mode whose orientation is {others[0]})" if len(others) == 1
+                   else " (so are the modes whose orientations are " + ", ".join(others[:-1]) + " and " + others[-1] + ")")
+    isolated = ("an isolated assembly mode" + others_text if home["home_isolated"] else "not an isolated assembly mode")
+    return ("The paper uses \"home\" for two things: the pose of Figure 1 ($x = " + sp.latex(pose["x"])
+            + ",\\ q = (" + ", ".join(sp.latex(pose[k]) for k in q_names) + ")$) and the actuated values "
+            "$\\rho_{iy}=\\rho_{iz}=0$ of §2.2; Figure 2's motion starts from the second, not from the first. At those "
+            f"actuated values the upright pose of Figure 1 is {isolated}{family}.")
 
 
 def eq19_reason(comparison) -> str:
