@@ -25,7 +25,7 @@ part of the rotation is v -> mu v + eta conj(v) with mu = (q1 + i q4)^2, eta = (
     K_1 = sum lambda_i nu_i conj(v_i),   K_2 = sum lambda_i nu_i v_i,   d = sum lambda_i rho_iy
 
 (:func:`ppps.selfmotion.planar_invariants` for one design).  z_i = e^{2 i theta_i} is the passive axis
-of leg i as a line, zeta_3 = e^{2 pi i / 3}, Lambda = lambda_1 lambda_2 lambda_3 and
+of leg i as a line, Lambda = lambda_1 lambda_2 lambda_3 and
 Sigma = lambda_1^2 + lambda_2^2 + lambda_3^2.
 """
 from __future__ import annotations
@@ -560,9 +560,10 @@ def invariant_moduli() -> Derivation:
     steps.append(_step(
         "the discrete Fourier coefficients of the axes",
         r"$|K_1|$ and $|K_2|$ are, up to $e/2$, the moduli of the two non-trivial discrete Fourier "
-        r"coefficients of the three axes $z_i$ ($\zeta_3 = \mathrm{e}^{2\pi\mathrm{i}/3}$, a primitive cube root of unity):",
-        r"2|K_1| = e\,\big|z_1 + \zeta_3 z_2 + \zeta_3^2 z_3\big|, \qquad "
-        r"2|K_2| = e\,\big|z_1 + \zeta_3^2 z_2 + \zeta_3 z_3\big|", ok,
+        r"coefficients of the three axes $z_i$ (weighted by the cube roots of unity $1$, $\mathrm{e}^{2\pi\mathrm{i}/3}$, "
+        r"$\mathrm{e}^{4\pi\mathrm{i}/3}$):",
+        r"\begin{gathered}2|K_1| = e\,\big|z_1 + \mathrm{e}^{2\pi\mathrm{i}/3} z_2 + \mathrm{e}^{4\pi\mathrm{i}/3} z_3\big|, \\ "
+        r"2|K_2| = e\,\big|z_1 + \mathrm{e}^{4\pi\mathrm{i}/3} z_2 + \mathrm{e}^{2\pi\mathrm{i}/3} z_3\big|\end{gathered}", ok,
         r"reduction modulo $c_i^2 + s_i^2 = 1$"))
     Sig = sp.expand(sum(l**2 for l in G.lam))
     Lam = sp.expand(G.lam[0] * G.lam[1] * G.lam[2])
@@ -1725,7 +1726,8 @@ def law_findings(step_deg: float = 5.0) -> list:
                    "\\lambda_2^2 + \\lambda_3^2 - 2\\sqrt3\\,\\lambda_1\\lambda_2\\lambda_3)$, with "
                    "$\\lambda_i = \\sin(\\theta_k - \\theta_j)$: the planar invariants depend only on the passive axes as "
                    "lines, their moduli are those of the discrete Fourier coefficients "
-                   "$z_1 + \\zeta_3 z_2 + \\zeta_3^2 z_3$ and $z_1 + \\zeta_3^2 z_2 + \\zeta_3 z_3$ of "
+                   "$z_1 + \\mathrm{e}^{2\\pi\\mathrm{i}/3} z_2 + \\mathrm{e}^{4\\pi\\mathrm{i}/3} z_3$ and "
+                   "$z_1 + \\mathrm{e}^{4\\pi\\mathrm{i}/3} z_2 + \\mathrm{e}^{2\\pi\\mathrm{i}/3} z_3$ of "
                    "the axes $z_i = \\mathrm{e}^{2\\mathrm{i}\\theta_i}$ (times $e/2$), and they are equal exactly when two axes are parallel."),
         scope="every layout: any leg angles, equilateral platform of any edge", standing="proved",
         method="reduction modulo $c_i^2 + s_i^2 = 1$ of the general layout's invariants",

@@ -28,7 +28,8 @@ RETIRED = {
     r"\tau_{plus}": r"\xi_+",
     r"\beta e^{-i\varphi}": r"\Xi e^{-i\varphi} (the Cardanic derivation)",
     r"\delta_{jk}": r"\Delta_{jk}",
-    r"\varepsilon z_2": r"\zeta_3 z_2",
+    r"\varepsilon z_2": r"\mathrm{e}^{2\pi\mathrm{i}/3} z_2",
+    r"\zeta_3": r"\mathrm{e}^{2\pi\mathrm{i}/3} (\zeta is a coordinate of the proof of the aspects)",
     r"\delta_1": r"\arg\kappa_1 (\delta names a component's square root)",
     r"\det Y": r"\det\mathbf Y (bold: the block of A; Y_1, Y_2 are coefficients of L)",
     r"\det H": r"\det\mathbf H",
@@ -58,7 +59,7 @@ def test_each_symbol_is_listed_once():
 
 def test_the_symbols_of_chapter_3_and_the_atlas_are_listed():
     text = (BOOK / "notation.md").read_text(encoding="utf-8")
-    for symbol in (r"\beta", r"\tau", r"\psi", r"\kappa_1", r"\xi_+", r"\mathbf E(q)", r"\chi", r"\zeta_3", r"\Xi",
+    for symbol in (r"\beta", r"\tau", r"\psi", r"\kappa_1", r"\xi_+", r"\mathbf E(q)", r"\chi", r"\Xi",
                    r"\mathrm{tol}", r"\vartheta", r"\boldsymbol\ell", r"\Omega_{ij}", r"\gamma_N", r"\mathbf Y", r"\mathbf H",
                    r"\tilde L", r"$w$", r"\zeta$", r"\Theta(\zeta)", r"c_h, s_h"):
         assert symbol in text, f"the notation page does not list {symbol}"
