@@ -47,6 +47,16 @@ class IPCKernelManager(AsyncKernelManager):
 
     cleanup_resources = _async_cleanup_resources
 
+    async def _async_interrupt_kernel(self) -> None:
+        """Interrupt the kernel, except on its way out: jupyter_client interrupts every kernel before it asks
+        it to shut down, and an idle kernel then logs "KeyboardInterrupt caught in kernel" into the build's
+        output, which reads as an error although nothing failed."""
+        if self.shutting_down:
+            return
+        await super()._async_interrupt_kernel()
+
+    interrupt_kernel = _async_interrupt_kernel
+
 
 class _WrittenAtTheEnd(NotebookExecutionManager):
     """Papermill's record of a run, which writes the output notebook only when the run ends
