@@ -64,9 +64,14 @@ _ABSENT = object()
 def _read(path: Path):
     """The result kept in ``path``, or ``_ABSENT`` (no file, or one that cannot be read: it is computed again)."""
     try:
-        return pickle.loads(path.read_bytes())
+        value = pickle.loads(path.read_bytes())
     except Exception:  # noqa: BLE001 - absent, truncated or written by another version
         return _ABSENT
+    try:
+        os.utime(path)  # the time of its last use: the book's driver removes results unused for weeks
+    except OSError:
+        pass
+    return value
 
 
 @contextlib.contextmanager

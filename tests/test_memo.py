@@ -72,3 +72,25 @@ def test_two_processes_started_together_compute_it_once(tmp_path):
     outputs = [p.communicate(timeout=60)[0].strip() for p in procs]
     assert outputs == ["42", "42"] and all(p.returncode == 0 for p in procs), outputs
     assert counter.read_text().splitlines() == ["computed"], counter.read_text()
+
+
+def test_reading_a_result_marks_it_used_and_the_driver_prunes_the_unused(tmp_path, monkeypatch):
+    """A result read by a kernel gets a fresh time; results no build has used for weeks are removed."""
+    import os
+    import time
+
+    from ppps.book.sphinx_cache import UNUSED_DAYS, prune_unused
+
+    monkeypatch.setenv(memo.SHARED_RESULTS_VARIABLE, str(tmp_path))
+    result, calls = _counting()
+    result()
+    kept = next(tmp_path.glob("*.pickle"))
+    stale = tmp_path / "gone-0123.pickle"
+    stale.write_bytes(pickle.dumps(1))
+    old = time.time() - (UNUSED_DAYS + 5) * 86400
+    for path in (kept, stale):
+        os.utime(path, (old, old))
+    result.cache_clear()
+    assert result() == {"value": [1, 2, 3]} and len(calls) == 1   # read from the file, which is now fresh
+    assert kept.stat().st_mtime > old + 86400
+    assert prune_unused(tmp_path) >= 1 and kept.exists() and not stale.exists()

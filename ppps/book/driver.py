@@ -485,12 +485,22 @@ def _swap_in(folder: Path) -> None:
 SITE_FILES = ("environment.txt",)
 
 
+def _prune_caches() -> None:
+    """Remove the kept products no build has used for :data:`ppps.book.sphinx_cache.UNUSED_DAYS` days: the
+    highlighted blocks, autodoc's text and the shared general results (each is read or made again on demand)."""
+    from .sphinx_cache import AUTODOC_FOLDER, HIGHLIGHT_FOLDER, prune_unused
+
+    for folder in (ROOT / HIGHLIGHT_FOLDER, ROOT / AUTODOC_FOLDER, CACHE / "shared-results"):
+        prune_unused(folder)
+
+
 def _after_html(html: Path, runs: list[Run]) -> None:
     """Files written next to the HTML after a good build: ``results.json`` and its JSON Schema,
     ``atlas.csv``, ``environment.txt``, the wheel and the source distribution of ``ppps``."""
     from . import atlas_records, ledger
 
     ledger.write_results(html, runs)
+    _prune_caches()
     shutil.copyfile(ledger.RESULTS_SCHEMA, html / ledger.RESULTS_SCHEMA.name)
     atlas_records.write_csv(html, runs)
     for name in SITE_FILES:

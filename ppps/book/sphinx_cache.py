@@ -42,7 +42,7 @@ import os
 import sys
 from pathlib import Path
 
-__all__ = ["setup", "HIGHLIGHT_FOLDER", "AUTODOC_FOLDER"]
+__all__ = ["setup", "prune_unused", "HIGHLIGHT_FOLDER", "AUTODOC_FOLDER", "UNUSED_DAYS"]
 
 #: where the highlighted blocks are kept, relative to the folder that holds the book's sources
 HIGHLIGHT_FOLDER = Path("_build") / ".cache" / "highlight"
@@ -58,9 +58,49 @@ def _digest(*parts) -> str:
     return h.hexdigest()
 
 
+#: a kept product that no build has read for this many days is removed after a good build (the driver's
+#: ``python -m ppps.book``)
+UNUSED_DAYS = 30
+
+
 def _load(folder: Path, key: str) -> str | None:
     path = folder / key
-    return path.read_text(encoding="utf-8") if path.is_file() else None
+    if not path.is_file():
+        return None
+    text = path.read_text(encoding="utf-8")
+    try:
+        os.utime(path)  # its time is that of its last use (see prune_unused)
+    except OSError:  # another build replaced it meanwhile
+        pass
+    return text
+
+
+def prune_unused(folder: Path, days: float = UNUSED_DAYS, now: float | None = None) -> int:
+    """Remove the products of ``folder`` unused for ``days`` (made or read by no build since); return how many.
+
+    Products of sources that changed are never read again, so without this the folder only grows.
+
+    Examples
+    --------
+    >>> import tempfile, time
+    >>> folder = Path(tempfile.mkdtemp())
+    >>> _keep(folder, "old", "x"); _keep(folder, "new", "y")
+    >>> os.utime(folder / "old", (time.time() - 40 * 86400,) * 2)
+    >>> prune_unused(folder), sorted(p.name for p in folder.iterdir())
+    (1, ['new'])
+    """
+    import time
+
+    limit = (time.time() if now is None else now) - days * 86400
+    removed = 0
+    for path in (folder.iterdir() if folder.is_dir() else ()):
+        try:
+            if path.is_file() and path.stat().st_mtime < limit:
+                path.unlink()
+                removed += 1
+        except FileNotFoundError:  # removed by another build
+            pass
+    return removed
 
 
 def _keep(folder: Path, key: str, text: str) -> None:
