@@ -1151,6 +1151,9 @@ def figure_1_reach_law():
     px, py = sp.symbols("p_x p_y", real=True)
     M = sp.Matrix([[c, s, c * (V[0] + px) + s * (V[1] + py)] for c, s, V in zip(G.cos, G.sin, G.points)])
     ok2 = _zero(sp.expand(M.det()) - im_K1, circ)
+    # the concurrency d = sum lambda_i rho_iy of Figure 1's actuated values (rho_iy = n_i . C_i) is Re K_1
+    d_home = sum(l * (n[0] * (V[0] + px) + n[1] * (V[1] + py)) for l, n, V in zip(G.lam, G.n, G.points))
+    ok2 = ok2 and _zero(sp.expand(d_home) - _re_im(G.K1)[0], circ)
     steps.append(_step(
         "the horizontal lines of action",
         r"The horizontal actuated joint of leg $i$ pushes the vertex $\mathbf C_i$ along $n_i$, so its line of "
@@ -1158,9 +1161,12 @@ def figure_1_reach_law():
         r"passive axis. For the flat platform placed anywhere, $\mathbf C_i = \mathbf V_i + \mathbf P$, the "
         r"determinant of the three lines is $\operatorname{Im}K_1$ (the position drops out because "
         r"$\sum_i \lambda_i u_i = 0$): Figure 1's pose is singular exactly when the three lines have a common point, "
-        r"about which the platform can start to turn with every horizontal actuator locked.",
-        r"\det\begin{bmatrix} c_i & s_i & u_i\cdot(\mathbf V_i + \mathbf P)\end{bmatrix}_{i = 1, 2, 3}"
-        r" = \operatorname{Im} K_1 \quad\text{for every } \mathbf P", ok2,
+        r"about which the platform can start to turn with every horizontal actuator locked. The concurrency "
+        r"$d = \sum_i \lambda_i\rho_{iy}$ of Figure 1's actuated values is $\operatorname{Re}K_1$ in the same way, and "
+        r"$a + \mathrm{i}b = K_1$ there: where $K_1 = 0$ Figure 1's pose lies on a self-motion itself.",
+        r"\begin{gathered}\det\begin{bmatrix} c_i & s_i & u_i\cdot(\mathbf V_i + \mathbf P)\end{bmatrix}_{i = 1, 2, 3}"
+        r" = \operatorname{Im} K_1, \\ \textstyle\sum_i \lambda_i\, n_i\cdot(\mathbf V_i + \mathbf P) = "
+        r"\operatorname{Re} K_1 \quad\text{for every } \mathbf P\end{gathered}", ok2,
         r"reduction modulo $c_i^2 + s_i^2 = 1$, with the position $(p_x, p_y)$ as symbols"))
     lam = sp.expand(G.lam[0] * G.lam[1] * G.lam[2])
     ok3 = _zero(_abs2(G.K1) - _abs2(G.K2) - 2 * sp.sqrt(3) * e**2 * lam, circ)
@@ -1243,6 +1249,8 @@ def reach_finding(step_deg: float = 5.0, tol: float = 1e-9) -> Finding:
     if not np.array_equal(by_law[distinct], direct["reachable"][distinct]):  # pragma: no cover - guards the check
         raise ArithmeticError("the reach law disagrees with the layout-plane computation")
     n, yes, singular = int(distinct.sum()), int(by_law[distinct].sum()), int((np.abs(x1) <= tol)[distinct].sum())
+    from .laws import tilt_class_laws
+    n_upright = len(tilt_class_laws()["upright horizontal"].points)
     return Finding(
         id="aspects-reach-law",
         statement=(r"A robot assembled as in Figure 1 can reach its self-motions without crossing a parallel singularity "
@@ -1252,7 +1260,10 @@ def reach_finding(step_deg: float = 5.0, tol: float = 1e-9) -> Finding:
                    r"horizontal actuators, through the vertices of the flat platform, have a common point: "
                    r"$\operatorname{Im}K_1 = 0$, or $X_1 = 0$ in the general factorization of $\det\mathbf A$, a curve of"
                    r" the layout plane and not a region. Where $\lambda_1\lambda_2\lambda_3 > 0$ the self-motions face "
-                   r"down and every path to them from Figure 1's pose crosses the vertical platform $R_{33} = 0$."),
+                   r"down and every path to them from Figure 1's pose crosses the vertical platform $R_{33} = 0$. Where "
+                   r"$K_1 = 0$ (the upright horizontal class, "
+                   + f"{_NUMBER_WORDS.get(n_upright, str(n_upright))} point{'s' if n_upright != 1 else ''} of the "
+                   r"layout plane) Figure 1's pose, singular, lies on an upright self-motion itself."),
         scope="every layout with horizontal passive axes (three distinct leg directions, any edge), Figure 1's pose",
         standing="proved",
         method=f"{len(law.steps)} exact steps on the general layout, with the aspect theorem",

@@ -723,23 +723,23 @@ def tilt_words(r33: float) -> str:
     Examples
     --------
     >>> tilt_words(-1.0)
-    'the platform is horizontal and upside down: its normal points straight down, where in Figure 1 it points up'
+    'the platform is horizontal and upside down, its normal pointing straight down where in Figure 1 it points up'
     >>> tilt_words(-0.6881)
-    'the platform faces down: its normal makes 133.5° with the upward vertical (0° in Figure 1), the platform tilted 46.5° from the horizontal'
+    'the platform faces down, its normal making 133.5° with the upward vertical (0° in Figure 1), the platform tilted 46.5° from the horizontal'
     >>> tilt_words(0.0)
-    'the platform stands vertical: its normal is horizontal, a quarter turn from Figure 1'
+    'the platform stands vertical, its normal horizontal, a quarter turn from Figure 1'
     """
     r = float(r33)
     angle = math.degrees(math.acos(max(-1.0, min(1.0, r))))
     if abs(r + 1) < MAP_TOLERANCE:
-        return "the platform is horizontal and upside down: its normal points straight down, where in Figure 1 it points up"
+        return "the platform is horizontal and upside down, its normal pointing straight down where in Figure 1 it points up"
     if abs(r - 1) < MAP_TOLERANCE:
         return "the platform is horizontal and faces up, as in Figure 1"
     if abs(r) < MAP_TOLERANCE:
-        return "the platform stands vertical: its normal is horizontal, a quarter turn from Figure 1"
+        return "the platform stands vertical, its normal horizontal, a quarter turn from Figure 1"
     side = "down" if r < 0 else "up"
     tilt = 180 - angle if r < 0 else angle
-    return (f"the platform faces {side}: its normal makes {angle:.1f}° with the upward vertical (0° in Figure 1), "
+    return (f"the platform faces {side}, its normal making {angle:.1f}° with the upward vertical (0° in Figure 1), "
             f"the platform tilted {tilt:.1f}° from the horizontal")
 
 

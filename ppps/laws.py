@@ -1178,7 +1178,7 @@ def layout_plane_law_check(step_deg: float = 5.0, edge: float = 1.0) -> dict:
         "loci_agree": bool(loci_ok), "disagreements": disagreements, "step_deg": float(step_deg),
         "not_layouts_reason": (
             f"{int((code == 0).sum())} grid points have two legs along one direction "
-            f"(on the lines {_and(line.text() for line in loci['not a layout']['lines'])}): no design has them "
+            f"(on the lines {_and('$' + line.latex() + '$' for line in loci['not a layout']['lines'])}): no design has them "
             "(a leg frame would be given twice). The laws depend only on the passive axes as lines, so reversing "
             "one of the two legs puts them on the vertical lines, unless all three axes are then parallel."),
         "edge": float(edge), "seconds": time.process_time() - t0,
@@ -1611,8 +1611,8 @@ def det_A_structure() -> Derivation:
     steps.append(_step(
         "the constant",
         r"Together: $\det\mathbf A = \det\mathbf Y \det\mathbf H = \frac{\sqrt3}{2} e^2 |q|^2 \hat R_{33}\, "
-        r"\operatorname{Im}(K_1\bar\mu + K_2\bar\eta)$; for the Delta base this is Eq. (21), with the constant "
-        r"$e^3/4$ that the print leaves out.",
+        r"\operatorname{Im}(K_1\bar\mu + K_2\bar\eta)$, that is $\frac{e^3}{4}|q|^2\hat R_{33} L$; for the Delta base "
+        r"this is Eq. (21) up to the constant factor the print leaves out.",
         r"\det\mathbf A = \frac{e^3}{4}\, |q|^2\, (q_1^2 - q_2^2 - q_3^2 + q_4^2)\, L", ok, "expansion"))
     return Derivation(
         "Why det A factors", r"\det\mathbf A = \det\mathbf Y \cdot \det\mathbf H = \frac{e^3}{4}\,|q|^2\, \hat R_{33}\, L",
@@ -1688,7 +1688,7 @@ def law_findings(step_deg: float = 5.0) -> list:
                        f"{_degrees_latex(r3)}$ modulo $180^\\circ$: the passive axes meet pairwise at 60°, each turned "
                        f"{sense} by 60° from the one before it, {'in the same sense as' if same else 'against'} the "
                        f"order of the platform's vertices. In the layout plane (leg 1 at 0°) these are "
-                       f"{len(law.points)} isolated points (θ2, θ3) = {_points_text(law.points)}; "
+                       f"{len(law.points)} isolated points $(\\theta_2, \\theta_3)$ = {_points_text(law.points)}; "
                        f"{counts[name]} of them lie on the {step} grid."),
             scope=_SCOPE, standing="proved",
             method=(f"exact zeros of $K_{which}$ on the circles of leg directions: lex Groebner bases split by factors, "
@@ -1700,7 +1700,7 @@ def law_findings(step_deg: float = 5.0) -> list:
         statement=("A layout's real self-motions are vertical ($R_{33} = 0$) exactly when two of its passive axes are "
                    "parallel, $\\lambda_1\\lambda_2\\lambda_3 = 0$, i.e. two legs point in opposite directions; the "
                    "platform's edge between those two legs' vertices then stays vertical. In the layout plane the "
-                   f"class is the {len(vert.lines)} straight lines {_and(l.text() for l in vert.lines)}, each without "
+                   f"class is the {len(vert.lines)} straight lines {_and('$' + l.latex() + '$' for l in vert.lines)}, each without "
                    f"its two points where two legs share a direction: {counts['vertical']} points of the {step} grid."),
         scope=_SCOPE, standing="proved",
         method=("$|K_1|^2 - |K_2|^2 = 2\\sqrt3\\, e^2\\lambda_1\\lambda_2\\lambda_3$ for the general layout, and the "

@@ -130,7 +130,7 @@ def test_figure_base_and_the_solution_maps():
 def test_perturbation_text_and_tables_cite_the_same_condition_numbers():
     base = dict.fromkeys(dkm.ACTUATED_NAMES, 0.0)
     eps = np.logspace(-1, -5, 9)
-    label = r"heights: $\rho_{1z}=\varepsilon$"
+    label = r"heights ($\rho_{1z}=\varepsilon$)"
     studies = {label: dkm.perturbation_study(PAPER, base, {"rho1z": 1.0}, eps)}
     at_zero = dkm.perturbation_study(PAPER, base, {"rho1y": 1.0}, [0.0])[0]
     counts = sorted({r["count"] for r in studies[label] if not r["positive_dimensional"]})
@@ -159,11 +159,11 @@ def test_the_remarks_on_the_print_follow_the_results():
     heights = [dict(eps=e, positive_dimensional=e < 2e-5, conditions=[3.0] if e < 2e-5 else [6.0 / e**3], count=4)
                for e in eps]
     flat = [dict(eps=e, positive_dimensional=False, conditions=[3.4], count=2) for e in eps]
-    studies = {"heights: $\\rho_{1z}=\\varepsilon$": heights, "concurrency: $\\rho_{1y}=\\varepsilon$": flat}
+    studies = {"heights ($\\rho_{1z}=\\varepsilon$)": heights, "concurrency ($\\rho_{1y}=\\varepsilon$)": flat}
     text = words.numerical_miss_remark(studies, [2, 4], dict(coefficients=[0.0, 0.0]))
     assert "two or four" in text and "$1/\\varepsilon^{3}$ when $\\rho_{1z}=\\varepsilon$" in text, text
     assert "$\\varepsilon \\le 10^{-5}$" in text and "identically zero polynomial" in text, text
-    calm = words.numerical_miss_remark({"concurrency: x": flat}, [2], dict(coefficients=[1.0]))
+    calm = words.numerical_miss_remark({"concurrency ($x$)": flat}, [2], dict(coefficients=[1.0]))
     assert "ill-conditioned" not in calm and "tolerance" not in calm and "identically zero" not in calm, calm
     exact = dict(kind="flipped", geometry=dict(centre_radius2=sp.Rational(4, 3), fixed_centrode_radius2=sp.Rational(16, 3),
                                                moving_centrode_radius2=sp.Rational(4, 3), circumradius2=sp.Rational(4, 3)))

@@ -20,10 +20,13 @@ __all__ = ["design_names", "profile_list", "overview_sentence", "determinant_sen
 def design_names(records) -> str:
     """The designs' names in italics, ``*delta*, *u-shaped*``, or ``none``.
 
-    >>> design_names([{"name": "delta"}, {"name": "t-like"}]), design_names([])
-    ('*delta*, *t-like*', 'none')
+    >>> design_names([{"name": "delta"}, {"name": "t-like"}, {"name": "x"}]), design_names([])
+    ('*delta*, *t-like* and *x*', 'none')
     """
-    return ", ".join(f"*{r['name']}*" for r in records) or "none"
+    names = [f"*{r['name']}*" for r in records]
+    if len(names) < 2:
+        return "".join(names) or "none"
+    return ", ".join(names[:-1]) + " and " + names[-1]
 
 
 def profile_list(records) -> str:
@@ -101,7 +104,7 @@ def reach_sentence(yes, no) -> str:
             "platform, singular for every layout")
     if yes:
         text = ("A robot assembled as in Figure 1 reaches a self-motion without crossing a parallel singularity for "
-                + design_names(yes) + (f", and cannot for {design_names(no)}: {down}" if no else ""))
+                + design_names(yes) + (f"; it cannot for {design_names(no)}: {down}" if no else ""))
     else:
         text = ("For no design of this atlas can a robot assembled as in Figure 1 reach a self-motion without crossing "
                 f"a parallel singularity: for {design_names(no)} {down}")

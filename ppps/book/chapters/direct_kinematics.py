@@ -1,6 +1,8 @@
 """The wording of chapter 2, the direct kinematics and the self-motion: sentences made from its computed results."""
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import sympy as sp
 
@@ -104,7 +106,8 @@ def roots_text(check: dict, degree: int) -> str:
     return (f"The solver recovers {check['recovered']} of {n} random poses among its assembly modes. "
             f"At each pose the polynomial, divided by its largest coefficient, is at most {scientific(check['vanish'])} "
             f"at the pose's $\\rho_{{1x}}$. Four real assembly modes occurred at {check['four_mode_cases']} of the {n} "
-            f"poses; in {check['matched']} of them the polynomial divided by its leading coefficient equals "
+            f"poses; in {'all ' if check['matched'] == check['four_mode_cases'] else ''}{check['matched']} of them the "
+            "polynomial divided by its leading coefficient equals "
             "$\\prod_k(\\rho_{1x}-\\rho_{1x}^{(k)})$ over the four modes $k$ (its four roots are exactly the modes' "
             f"$\\rho_{{1x}}$). Smallest absolute value of the leading coefficient over the sample: "
             f"{scientific(check['lc_min'], 2)}, {kept}.")
@@ -265,9 +268,9 @@ def axes_text(angles: dict, in_every: bool, meet, home: dict) -> str:
             + (" (two legs have parallel passive axes)" if angles["parallel"] else "")
             + ". The concurrency condition " + ("is" if in_every else "is not") + " the first generator of every "
             f"self-motion component. At the home values the axes meet at $({meet[0] + 0.0:.3g}, {meet[1] + 0.0:.3g})$; "
-            + ("there the DKM has isolated modes as well as a family, " if fams and iso else "")
-            + ("the fibre there is finite, " if not fams else "")
-            + "so concurrent axes are necessary for a self-motion but not sufficient.")
+            + "concurrent axes are necessary for a self-motion (the condition is in every component) but not "
+            "sufficient: each component also fixes the heights"
+            + (", and at the home values the fibre is finite" if not fams else "") + ".")
 
 
 def posture_text(tilt_r33: float, tilt_words: str, home_singular: bool) -> str:
@@ -429,8 +432,8 @@ def _direction_text(label: str, recs: list) -> str:
 def perturbation_text(studies: dict, finite_counts, at_zero: dict) -> str:
     """The perturbation study in words, from the same records as its tables."""
     coef = float(np.abs(at_zero["coefficients"]).max())
-    parts = [f"Off the self-motion the solver finds {' or '.join(number_word(n) for n in finite_counts)} assembly "
-             "modes at each actuation tried."] + [_direction_text(label, recs) for label, recs in studies.items()]
+    parts = [f"Wherever it reports no self-motion the solver finds {' or '.join(number_word(n) for n in finite_counts)} "
+             "assembly modes."] + [_direction_text(label, recs) for label, recs in studies.items()]
     parts.append("At $\\varepsilon=0$ the largest numeric coefficient of the polynomial is " + scientific(coef)
                  + (", exactly zero: a polynomial-based solver meets the zero polynomial rather than missing the family."
                     if coef == 0 else ": rounding leaves a nonzero polynomial, whose roots show no trace of the family.")
@@ -460,7 +463,8 @@ def numerical_miss_remark(studies: dict, finite_counts, at_zero: dict) -> str:
     if growth:
         p = round(growth[0]) if abs(growth[0] - round(growth[0])) < 0.15 else round(growth[0], 1)
         power = "\\varepsilon" if p == 1 else f"\\varepsilon^{{{p}}}"
-        where = growth[1].split(": ", 1)[-1]
+        found = re.search(r"\((\$.*\$)\)$", growth[1])
+        where = found.group(1) if found else growth[1]
         parts[0] += (f", some ill-conditioned (the largest condition number grows like $1/{power}$ when "
                      f"{where})")
     parts[0] += ", and the roots of the polynomial show no trace of the family"
@@ -505,7 +509,7 @@ def summary_text(r: dict) -> str:
              + (f", and equal heights make $a=b=0$ on the {' and '.join(deg)} branch." if deg else "."),
              "The actuated values with an infinite solution set form "
              + counted_of(r["n_components"], len(r["real_components"]), "component", "real")
-             + (f" ({', '.join(kinds)})" if kinds else "") + "; each requires concurrent passive axes.",
+             + (f" ({', '.join(kinds)})" if kinds else "") + ("; each requires" if r["n_components"] > 1 else "; it requires") + " concurrent passive axes.",
              f"At the home actuated values the solution set has {counted(r['n_families'], 'family', 'families')} "
              f"and {counted(r['n_isolated'], 'isolated mode')}" + ("; the home pose of Figure 1 is one of the isolated "
              "modes, so it does not lie on the self-motion." if r["home_isolated"] else "."), r["posture"]]
@@ -568,7 +572,8 @@ PRINTED = {
                "home actuated values $\\rho_{iy}=\\rho_{iz}=0$ of §2.2, where the flipped platforms ($q_1=q_4=0$) "
                "are assembly modes, and they match the caption's Cardanic motion."),
     "claim-numerical-miss": dict(
-        reason="Just off the conditions the solvers see finite solution sets with no trace of the family."),
+        reason="Just off the conditions the exact solution sets are finite, and the roots of the polynomial show no "
+               "trace of the family."),
 }
 
 
@@ -641,8 +646,8 @@ def equal_heights_reason(height_free: bool) -> str:
     """Why the equal-heights remark gets its verdict."""
     if height_free:
         return ("The polynomial at a common height $h$ minus the one at zero heights reduces to zero, so at the home "
-                "values $\\rho_{iy} = 0$, where the paper makes the statement, any equal heights give the same "
-                "infinite solution set.")
+                "values $\\rho_{iy} = 0$, where the paper makes the statement, every common height gives the same "
+                "polynomial and an infinite solution set, the platform raised by that height.")
     return "The polynomial at a common height $h$ differs from the one at zero heights."
 
 
@@ -829,7 +834,7 @@ def exact_family_text(exact, horizontal, c_t, s_t) -> str:
 def perturbation_directions(j: int) -> dict:
     """The three directions of the perturbation study, by their labels: the heights (rho_1z), the concurrency
     (rho_jy, j a leg whose lambda_j is not zero) and a mix of both."""
-    return {r"heights: $\rho_{1z}=\varepsilon$": {"rho1z": 1.0},
-            rf"concurrency: $\rho_{{{j}y}}=\varepsilon$": {f"rho{j}y": 1.0},
-            rf"mixed: $\rho_{{1z}}=\varepsilon,\ \rho_{{2z}}=-\varepsilon/2,\ \rho_{{{j}y}}=0.3\varepsilon$":
+    return {r"heights ($\rho_{1z}=\varepsilon$)": {"rho1z": 1.0},
+            rf"concurrency ($\rho_{{{j}y}}=\varepsilon$)": {f"rho{j}y": 1.0},
+            rf"mixed ($\rho_{{1z}}=\varepsilon,\ \rho_{{2z}}=-\varepsilon/2,\ \rho_{{{j}y}}=0.3\varepsilon$)":
                 {"rho1z": 1.0, "rho2z": -0.5, f"rho{j}y": 0.3}}

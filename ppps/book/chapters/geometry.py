@@ -99,6 +99,25 @@ def constraint_note(n: int, c) -> str:
     return f"**Eq. ({n})** — {note}" + (", using the unit norm" if c.needs_unit_norm else "")
 
 
+def printed_match_reason(c, derived: str) -> str:
+    """The reason of a verdict on a printed vector or matrix, from its comparison ``c`` with the derivation
+    (``derived`` names it: "The derived vertex of the equilateral platform").
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace as C
+    >>> printed_match_reason(C(verdict="exact", constant=None), "The derived vertex")
+    'The derived vertex equals the printed one, entry by entry.'
+    >>> printed_match_reason(C(verdict="differs", constant=None), "The derived vertex")
+    'The derived vertex differs from the printed one, and is not a constant multiple of it.'
+    """
+    if c.verdict == "exact":
+        return f"{derived} equals the printed one, entry by entry."
+    if c.verdict == "up to normalisation":
+        return f"{derived} is ${sp.latex(c.constant)}$ times the printed one."
+    return f"{derived} differs from the printed one, and is not a constant multiple of it."
+
+
 def constraint_reason(c) -> str:
     """The reason of the verdict on a constraint equation compared with its printed form."""
     if c.verdict == "differs":
