@@ -758,7 +758,9 @@ def dkm_structure(design: Design, seed: int = DEFAULT_SEED, samples: int = DEFAU
         standing, structures = "proved", generic
         method = (f"upper bound: the layout theorem (symbolic leg directions); lower bound: exact factorization "
                   f"and Galois group at {agreeing} of {samples} random rational actuations (denominator "
-                  f"{DENOMINATOR}, seed {seed})")
+                  f"{DENOMINATOR}, seed {seed})"
+                  + (f"; at the other {samples - agreeing} the quartics split further or have a smaller group, a "
+                     "subgroup of the generic one, as at special actuated values" if agreeing < samples else ""))
     else:
         standing = "observed"
         structures = max(set(rows), key=rows.count)

@@ -1280,12 +1280,14 @@ def mechanism_findings(designs, seed: int = 0, n: int = 20, step_deg: float = 5.
         method=("a reversal is an operation of the group that moves no pose, so it keeps $R_{33}$; "
                 "$R_{33} = 0$ with two parallel axes by the sign identity of the tilt"),
         function="ppps.mechanism.layout_plane_symmetry",
-        checks=(f"$R_{{33}}$ of the map on the {sym['parallel_points']} grid layouts with two parallel axes, largest "
+        checks=(f"$R_{{33}}$ of the map on the {sym['parallel_points']} grid points with two parallel axes (those with "
+                "two legs along one direction included), largest "
                 f"{_sci(sym['parallel_largest'])}",)))
     out.append(Finding(
         id="mechanism-grid-count",
-        statement=(f"The {sym['layouts']} layouts of the {_degrees(step_deg)}° grid (all but the {sym['blank_after']} "
-                   f"with three parallel axes) are {sym['mechanisms']} distinct mechanisms, one for each grid point "
+        statement=(f"The {sym['layouts']} points of the {_degrees(step_deg)}° grid (all but the {sym['blank_after']} "
+                   f"with three parallel axes; those with two legs along one direction counted as the mechanism they "
+                   f"are with one leg reversed) are {sym['mechanisms']} distinct mechanisms, one for each grid point "
                    "of the fundamental domain."),
         scope=f"the layout-plane map of step {_degrees(step_deg)}°", standing="proved",
         method="exact canonical forms of every grid layout (integer arithmetic)",
