@@ -129,7 +129,7 @@ def findings_markdown(findings: list[dict]) -> list[str]:
              f"Results the paper does not state, computed by the study for layouts other than the paper's as well: "
              f"{len(findings)} in all, {proved} proved exactly and {len(findings) - proved} observed by a stated "
              "sampling. Each line gives the scope and how it was established, and links to the section that "
-             "shows it.", ""]
+             "shows it; the symbols are those of the [notation table](notation.md).", ""]
     proofs = _shared_proofs(findings)
     if proofs:
         lines += ["Findings stated for one design at a time share their proofs, written once here:", ""]
