@@ -1083,14 +1083,6 @@ def home_reaches_self_motion(leg_angles_deg, edge: float = 1.0, tol: float = 1e-
     return {"reachable": reach, "home_singular": singular, "r33": r33}
 
 
-def _trig_to_circle(expr):
-    """A polynomial in cos(theta_i), sin(theta_i) of :data:`ppps.singularity.THETA` written in c_i, s_i."""
-    from .singularity import LAYOUT_COS, LAYOUT_SIN, THETA
-    e = sp.expand(sp.expand_trig(sp.expand(expr, trig=True)))
-    return sp.expand(e.subs({**{sp.cos(t): c for t, c in zip(THETA, LAYOUT_COS)},
-                             **{sp.sin(t): s for t, s in zip(THETA, LAYOUT_SIN)}}))
-
-
 @shared_result
 def figure_1_reach_law():
     r"""When a robot assembled as in Figure 1 can reach a self-motion, for every layout, proved step by step.
@@ -1115,7 +1107,7 @@ def figure_1_reach_law():
     Returns
     -------
     ppps.laws.Derivation
-        Its ``data`` holds ``X_1`` (in the leg angles theta_i, from the general factorization).
+        Its ``data`` holds ``X_1`` (in c_i, s_i, from the general factorization).
 
     Examples
     --------
@@ -1130,24 +1122,24 @@ def figure_1_reach_law():
     start = time.process_time()
     G, Gs = general_layout(), general_parallel_singularity()
     e, circ = G.edge, G.circles
-    X1_theta = Gs.coefficients["upright"][0]
-    X1 = _trig_to_circle(X1_theta)
-    im_K1 = _re_im(G.K1)[1]
     q1, q2, q3, q4 = S.quaternion
-    (X1q, Y1q), (X2q, Y2q) = Gs.coefficients["upright"], Gs.coefficients["flipped"]
-    L = sp.sqrt(3) * (X1q * (q1**2 - q4**2) + 2 * Y1q * q1 * q4 - X2q * (q2**2 - q3**2) - 2 * Y2q * q2 * q3)
     home = {q1: 1, q2: 0, q3: 0, q4: 0}
-    r33 = q1**2 - q2**2 - q3**2 + q4**2
-    ok1 = (r33.subs(home) == 1 and sp.expand(L.subs(home) - sp.sqrt(3) * X1q) == 0
+    # X_1, in c_i, s_i: the layout factor's coefficient of q1^2 over sqrt(3) (GeneralSingularity.coefficients
+    # writes the same coefficient with the leg angles, as the book displays it)
+    X1 = sp.expand(sp.Poly(Gs.layout_factor, *S.quaternion).coeff_monomial(q1**2) / sp.sqrt(3))
+    X1_theta = Gs.coefficients["upright"][0]
+    im_K1 = _re_im(G.K1)[1]
+    ok1 = (sp.expand((q1**2 - q2**2 - q3**2 + q4**2).subs(home)) == 1
+           and _zero(Gs.determinant.subs(home) - sp.sqrt(3) / 4 * e**3 * X1, circ)
            and _zero(X1 - 2 * im_K1 / e, circ))
     steps = [_step(
         "Figure 1's pose in det A",
         r"At Figure 1's orientation $q = (1, 0, 0, 0)$ the general factorization has $R_{33} = 1$ and leaves the "
         r"layout factor $L = \sqrt3\,X_1$, where $X_1$ is a coefficient of the general factorization and "
         r"equals $\tfrac{2}{e}\operatorname{Im}K_1$:",
-        r"\begin{gathered}\det\mathbf A\big|_{q = (1, 0, 0, 0)} = \tfrac{\sqrt3}{4}\,e^3 X_1, \\ X_1 = "
-        + sp.latex(X1_theta) + r" = \tfrac{2}{e}\operatorname{Im} K_1\end{gathered}", ok1,
-        r"substitution into the general factorization, and reduction modulo $c_i^2 + s_i^2 = 1$")]
+        r"\begin{gathered}\det\mathbf A\big|_{q = (1, 0, 0, 0)} = \tfrac{\sqrt3}{4}\,e^3 X_1 = "
+        r"\tfrac{\sqrt3}{2}\,e^2 \operatorname{Im} K_1, \\ X_1 = " + sp.latex(X1_theta) + r"\end{gathered}", ok1,
+        r"substitution of $q = (1, 0, 0, 0)$ into the general $\det\mathbf A$, and reduction modulo $c_i^2 + s_i^2 = 1$")]
     px, py = sp.symbols("p_x p_y", real=True)
     M = sp.Matrix([[c, s, c * (V[0] + px) + s * (V[1] + py)] for c, s, V in zip(G.cos, G.sin, G.points)])
     ok2 = _zero(sp.expand(M.det()) - im_K1, circ)
@@ -1184,13 +1176,13 @@ def figure_1_reach_law():
         result=(r"\text{Figure 1's assembly reaches a self-motion without crossing a parallel singularity} \iff "
                 r"\lambda_1\lambda_2\lambda_3 \le 0 \ \text{and}\ X_1 \ne 0"),
         scope="every layout with horizontal passive axes, any edge; Figure 1's pose q = (1, 0, 0, 0)",
-        steps=tuple(steps), seconds=time.process_time() - start, data={"X_1": X1_theta})
+        steps=tuple(steps), seconds=time.process_time() - start, data={"X_1": X1})
 
 
 @functools.lru_cache(maxsize=None)
 def _x1_numeric():
-    from .singularity import THETA
-    return sp.lambdify(THETA, figure_1_reach_law().data["X_1"], "numpy")
+    from .singularity import LAYOUT_COS, LAYOUT_SIN
+    return sp.lambdify(LAYOUT_COS + LAYOUT_SIN, figure_1_reach_law().data["X_1"], "numpy")
 
 
 def figure_1_layout_factor(leg_angles_deg):
@@ -1212,19 +1204,14 @@ def figure_1_layout_factor(leg_angles_deg):
     [3.0, 0.0]
     """
     t = np.radians(np.asarray(leg_angles_deg, float))
-    return np.asarray(_x1_numeric()(t[..., 0], t[..., 1], t[..., 2]), float) + 0.0 * t[..., 0]
-
-
-def _distinct_directions(rad) -> np.ndarray:
-    """Grid points (radians, (..., 3)) whose three legs point in three different directions."""
-    gaps = (rad[..., 1] - rad[..., 0], rad[..., 2] - rad[..., 0], rad[..., 2] - rad[..., 1])
-    return np.all([np.abs(np.sin(g / 2)) > 1e-12 for g in gaps], axis=0)
+    c, s_ = np.cos(t), np.sin(t)
+    return np.asarray(_x1_numeric()(c[..., 0], c[..., 1], c[..., 2], s_[..., 0], s_[..., 1], s_[..., 2]), float) + 0.0 * t[..., 0]
 
 
 def reach_finding(step_deg: float = 5.0, tol: float = 1e-9) -> Finding:
     r"""The law of :func:`figure_1_reach_law` as a finding, checked at every layout of the map's grid.
 
-    On the grid (leg 1 at 0, ``step_deg``) the law's condition (lambda_1 lambda_2 lambda_3 not
+    On the grid of :func:`ppps.atlas.layout_plane_map` (leg 1 at 0, ``step_deg``) the law's condition (lambda_1 lambda_2 lambda_3 not
     positive, X_1 not zero) is compared with :func:`home_reaches_self_motion` (the sign of the tilt computed from
     K_1 and K_2, and Im K_1), layout by layout.
 
@@ -1237,11 +1224,12 @@ def reach_finding(step_deg: float = 5.0, tol: float = 1e-9) -> Finding:
     law = figure_1_reach_law()
     if not law.holds:  # pragma: no cover - guards the proof
         raise ArithmeticError(f"{law.title}: a step fails: {[s.title for s in law.steps if not s.holds]}")
-    axis = np.arange(-180.0, 180.0, float(step_deg))
-    T2, T3 = np.meshgrid(axis, axis)
+    from .atlas import layout_plane_map
+    grid = layout_plane_map(float(step_deg))
+    T2, T3 = np.meshgrid(grid["theta2"], grid["theta3"])
     theta = np.stack([np.zeros_like(T2), T2, T3], axis=-1)
     rad = np.radians(theta)
-    distinct = _distinct_directions(rad)
+    distinct = ~np.isnan(grid["r33"])  # the map leaves out the points with two legs along one direction
     lam = np.sin(rad[..., 2] - rad[..., 1]) * np.sin(rad[..., 0] - rad[..., 2]) * np.sin(rad[..., 1] - rad[..., 0])
     x1 = figure_1_layout_factor(theta)
     by_law = (lam <= tol) & (np.abs(x1) > tol)

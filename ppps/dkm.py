@@ -35,7 +35,7 @@ __all__ = ["dkm_degree",
     "distance_equations", "distance_equations_from", "leg_points_from_frames", "dkm_polynomial", "monic_quadratic_resultant",
     "DKMSolution", "direct_kinematics", "validate_actuated", "tilt_equation_coefficients",
     "count_real_solutions", "ACTUATED_NAMES", "ILL_CONDITIONED", "SelfMotionFamily", "leg_points_world", "actuated_jacobian",
-    "dkm_polynomial_coefficients", "perturbation_study", "same_pose", "distance_equation_check",
+    "dkm_polynomial_coefficients", "perturbation_study", "condition_growth", "same_pose", "distance_equation_check",
     "quartic_root_check", "real_root_count", "equal_height_branches", "TILT_BRANCHES",
 ]
 
@@ -670,6 +670,25 @@ def perturbation_study(design: Design, base: dict, direction: dict, eps_values) 
                     "conditions": [float(np.linalg.cond(actuated_jacobian(design, p))) for p in sol.poses],
                     "coefficients": coeffs, "roots": roots})
     return out
+
+
+def condition_growth(records: list) -> float | None:
+    """How fast the largest condition number grows as a perturbation study approaches the self-motion.
+
+    The exponent p of a condition number growing like 1 / eps to the power p, fitted by least squares to
+    log cond against log eps over the
+    records of :func:`perturbation_study` with isolated modes (at least three); ``None`` with fewer.
+
+    Examples
+    --------
+    >>> recs = [{"eps": e, "positive_dimensional": False, "conditions": [3.0 / e**2]} for e in (1e-1, 1e-2, 1e-3)]
+    >>> round(condition_growth(recs), 6)
+    2.0
+    """
+    pts = [(r["eps"], max(r["conditions"])) for r in records if not r["positive_dimensional"] and r["conditions"]]
+    if len(pts) < 3:
+        return None
+    return float(-np.polyfit(np.log10([e for e, _ in pts]), np.log10([c for _, c in pts]), 1)[0])
 
 
 def same_pose(p: dict, q: dict, tol: float = 1e-7) -> bool:

@@ -244,11 +244,11 @@ def test_figure_1_factor_is_det_A_at_the_flat_platform(angles):
 
 
 def test_reach_finding_counts_the_grid():
-    f = reach_finding(10.0)
+    f = reach_finding(5.0)
     assert f.standing == "proved" and f.function == "ppps.aspects.figure_1_reach_law"
     n, yes, singular = (int(x) for x in re.findall(r"(\d+) layouts: yes at (\d+), Figure 1's pose singular at (\d+)",
                                                    f.checks[0])[0])
-    axis = np.arange(-180.0, 180.0, 10.0)
+    axis = np.arange(-180.0, 180.0, 5.0)
     T2, T3 = np.meshgrid(axis, axis)
     theta = np.stack([np.zeros_like(T2), T2, T3], axis=-1).reshape(-1, 3)
     ok = (theta[:, 1] % 360 != 0) & (theta[:, 2] % 360 != 0) & ((theta[:, 2] - theta[:, 1]) % 360 != 0)

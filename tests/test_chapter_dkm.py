@@ -171,8 +171,9 @@ def test_the_remarks_on_the_print_follow_the_results():
         "r=\\frac{2 \\sqrt{3}}{3}")
     assert "(here 120°)" in words.concurrent_axes_remark(dict(directed=[120, 120, 120], lines=[60, 60, 60]))
     P = sp.Poly(S.rho1x**4 + 1, S.rho1x)
-    assert "degree 4" in words.quartic_reason(P, 9 * S.rho1z**2, dict(matched=7)) and "all 7" in words.quartic_reason(
-        P, 9 * S.rho1z**2, dict(matched=7))
+    assert "degree 4" in words.quartic_reason(P, 9 * S.rho1z**2, dict(matched=7, four_mode_cases=7)) and "all 7 of the 7" \
+        in words.quartic_reason(P, 9 * S.rho1z**2, dict(matched=7, four_mode_cases=7))
+    assert "in 6 of the 7" in words.quartic_reason(P, 9 * S.rho1z**2, dict(matched=6, four_mode_cases=7))
     home = dict(isolated=[dict(exact=dict(x=2, q1=1, q2=0, q3=0, q4=0), is_home=True),
                           dict(exact=dict(x=-2, q1=0, q2=0, q3=0, q4=1), is_home=False)],
                 home_pose={}, home_isolated=True,

@@ -269,7 +269,7 @@ def axes_text(angles: dict, in_every: bool, meet, home: dict) -> str:
             + ". The concurrency condition " + ("is" if in_every else "is not") + " the first generator of every "
             f"self-motion component. At the home values the axes meet at $({meet[0] + 0.0:.3g}, {meet[1] + 0.0:.3g})$; "
             + "concurrent axes are necessary for a self-motion (the condition is in every component) but not "
-            "sufficient: each component also fixes the heights"
+            "sufficient: each component also puts conditions on the heights"
             + (", and at the home values the fibre is finite" if not fams else "") + ".")
 
 
@@ -445,17 +445,16 @@ def perturbation_text(studies: dict, finite_counts, at_zero: dict) -> str:
 def numerical_miss_remark(studies: dict, finite_counts, at_zero: dict) -> str:
     """The remark on the paper's "numerical solvers may miss the self-motion", from the perturbation study.
 
-    The growth of the condition number is the slope of its logarithm against that of ε over the isolated
-    modes of the direction where it grows most; the tolerance's reach is the largest ε at which the solver
+    The growth of the condition number is :func:`ppps.dkm.condition_growth` of the direction where it grows
+    most; the tolerance's reach is the largest ε at which the solver
     reports a self-motion; the last clause reads the polynomial at ε = 0.
     """
+    from ppps.dkm import condition_growth
     growth = None
     for label, recs in studies.items():
-        pts = [(r["eps"], max(r["conditions"])) for r in recs if not r["positive_dimensional"] and r["conditions"]]
-        if len(pts) >= 3:
-            slope = -np.polyfit(np.log10([e for e, _ in pts]), np.log10([c for _, c in pts]), 1)[0]
-            if slope > 0.5 and (growth is None or slope > growth[0]):
-                growth = (slope, label)
+        slope = condition_growth(recs)
+        if slope is not None and slope > 0.5 and (growth is None or slope > growth[0]):
+            growth = (slope, label)
     flagged = max([r["eps"] for recs in studies.values() for r in recs if r["positive_dimensional"]], default=None)
     coef = float(np.abs(at_zero["coefficients"]).max())
     parts = [f"Near the conditions the DKM has {' or '.join(number_word(n) for n in finite_counts)} isolated real "
@@ -581,7 +580,8 @@ def quartic_reason(P, lead, roots: dict) -> str:
     """Why the degree-four claim holds: the polynomial's degree, its roots against the modes, its leading coefficient."""
     lc = sp.factor(lead)
     return (f"The eliminated polynomial has degree {P.degree()} in $\\rho_{{1x}}$, with no extraneous factor, and its "
-            f"roots are the modes' $\\rho_{{1x}}$ in all {roots['matched']} random cases with four real modes; its "
+            f"roots are the modes' $\\rho_{{1x}}$ in {'all ' if roots['matched'] == roots['four_mode_cases'] else ''}"
+            f"{roots['matched']} of the {roots['four_mode_cases']} random cases with four real modes; its "
             f"leading coefficient, ${sp.latex(lc)}$, vanishes at equal heights, where the quartic degenerates as the "
             "paper says.")
 
